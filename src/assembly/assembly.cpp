@@ -26,7 +26,7 @@ struct Emitter {
 }  // namespace
 
 void assemble_primitives(PrimitiveType type, std::size_t n, std::span<const std::uint32_t> indices,
-                         std::vector<Primitive>& out) {
+                         std::vector<Primitive>& out, QuadSplit quad_split) {
   Emitter emit{indices, out};
   switch (type) {
     case PrimitiveType::Points:
@@ -60,10 +60,15 @@ void assemble_primitives(PrimitiveType type, std::size_t n, std::span<const std:
       for (std::size_t i = 0; i + 2 < n; ++i) emit.triangle(0, i + 1, i + 2, i + 2);
       break;
     case PrimitiveType::Quads:
-      // Quad i is 4i..4i+3, provoking 4i+3, split along its v0-v2 diagonal like llvmpipe.
+      // Quad i is 4i..4i+3, provoking 4i+3, split along the diagonal `quad_split` names.
       for (std::size_t i = 0; i + 3 < n; i += 4) {
-        emit.triangle(i, i + 1, i + 2, i + 3, 0b011);  // v2 -> v0 is the diagonal
-        emit.triangle(i, i + 2, i + 3, i + 3, 0b110);  // v0 -> v2 is the diagonal
+        if (quad_split == QuadSplit::AlongV0V2) {
+          emit.triangle(i, i + 1, i + 2, i + 3, 0b011);  // v2 -> v0 is the diagonal
+          emit.triangle(i, i + 2, i + 3, i + 3, 0b110);  // v0 -> v2 is the diagonal
+        } else {
+          emit.triangle(i, i + 1, i + 3, i + 3, 0b101);      // v1 -> v3 is the diagonal
+          emit.triangle(i + 1, i + 2, i + 3, i + 3, 0b011);  // v3 -> v1 is the diagonal
+        }
       }
       break;
     case PrimitiveType::QuadStrip:

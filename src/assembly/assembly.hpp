@@ -21,13 +21,22 @@ struct Primitive {
   std::uint8_t boundary_edges = 0b111;
 };
 
+// Which diagonal splits a GL_QUADS quad v0 v1 v2 v3 into two triangles (GL leaves it to the
+// implementation, GL 2.1 section 2.6.1). Mesa's llvmpipe, measured (tests/gl/programs/
+// clipped_quad.c, quad_split.c): a draw none of whose vertices leaves the view volume is split
+// along v0-v2, as (v0 v1 v2) (v0 v2 v3); a draw that needs clipping goes through Mesa's draw
+// pipeline, which splits every quad of it along v1-v3, as (v0 v1 v3) (v1 v2 v3). Either way
+// v3 provokes both halves. Quad strips are split along the same diagonal in both cases.
+enum class QuadSplit { AlongV0V2, AlongV1V3 };
+
 // Appends the primitives of one draw to `out`. `indices` maps element i of the draw to a
 // vertex id (empty: element i is vertex i); `element_count` is the number of elements.
 // Triangle strips alternate the order of odd triangles so that every triangle keeps the
-// strip's winding; quads and quad strips are split along the v0-v2 diagonal (as llvmpipe
-// does); polygons become a fan around their first vertex, which is also their provoking
-// vertex. Incomplete trailing primitives are dropped, as GL drops them.
+// strip's winding; quads are split as `quad_split` says and quad strips along their v0-v2
+// diagonal (as llvmpipe does); polygons become a fan around their first vertex, which is also their
+// provoking vertex. Incomplete trailing primitives are dropped, as GL drops them.
 void assemble_primitives(PrimitiveType type, std::size_t element_count,
-                         std::span<const std::uint32_t> indices, std::vector<Primitive>& out);
+                         std::span<const std::uint32_t> indices, std::vector<Primitive>& out,
+                         QuadSplit quad_split = QuadSplit::AlongV0V2);
 
 }  // namespace softgl::assembly

@@ -8,11 +8,12 @@
 
 namespace softgl::gl {
 
-// Stack depths: GL's minimums (section 6.2, table 6.62), which the brief of this layer asks for.
-// Mesa's llvmpipe offers 32 for projection and 10 for texture (docs/GL.md).
+// Stack depths: Mesa's (32 / 32 / 10), at or above GL's minimums of 32 / 2 / 2 (GL 2.1 table
+// 6.62), so that a program written against Mesa that pushes its projection matrix more than
+// twice runs here too.
 inline constexpr int kMaxModelviewDepth = 32;
-inline constexpr int kMaxProjectionDepth = 2;
-inline constexpr int kMaxTextureDepth = 2;
+inline constexpr int kMaxProjectionDepth = 32;
+inline constexpr int kMaxTextureDepth = 10;
 
 class MatrixStacks {
  public:

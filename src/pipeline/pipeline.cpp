@@ -107,19 +107,26 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out) {
 
   // Outcodes, once per vertex (the text's Cohen-Sutherland codes, slide 8, in 3D).
   std::vector<pipeline::VertexCodes> codes(vertices.size());
+  clip::Outcode any_outside_view_volume = 0;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const glm::vec4& c = vertices[i].clip;
     codes[i].valid =
         std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
     codes[i].view_volume = clip::compute_outcode(c);
     codes[i].guard_band = clip::compute_outcode(c, ctx.planes);
+    any_outside_view_volume |= codes[i].view_volume;
   }
 
   // Primitive assembly, then each primitive through clipping, culling, raster and merging in
   // draw order (the order is what makes the picture deterministic).
   std::vector<assembly::Primitive> primitives;
   const std::size_t elements = stream.indices.empty() ? stream.vertex_count : stream.indices.size();
-  assembly::assemble_primitives(call.primitive, elements, stream.indices, primitives);
+  // Quads split as llvmpipe splits them: along v1-v3 in a draw that needs clipping
+  // (assembly.hpp, QuadSplit).
+  const assembly::QuadSplit quad_split = any_outside_view_volume != 0
+                                             ? assembly::QuadSplit::AlongV1V3
+                                             : assembly::QuadSplit::AlongV0V2;
+  assembly::assemble_primitives(call.primitive, elements, stream.indices, primitives, quad_split);
   stats.primitives_assembled = primitives.size();
   for (const assembly::Primitive& p : primitives) {
     switch (p.count) {

@@ -50,6 +50,21 @@ TEST(Assembly, QuadsSplitAlongTheV0V2Diagonal) {
                     {{{0, 1, 3}, 3}, {{0, 3, 2}, 3}, {{2, 3, 5}, 5}, {{2, 5, 4}, 5}});
 }
 
+TEST(Assembly, QuadsOfADrawThatNeedsClippingSplitAlongV1V3) {
+  std::vector<Primitive> out;
+  assemble_primitives(PrimitiveType::Quads, 8, {}, out, QuadSplit::AlongV1V3);
+  ASSERT_EQ(out.size(), 4u);
+  const std::uint32_t expected[4][3] = {{0, 1, 3}, {1, 2, 3}, {4, 5, 7}, {5, 6, 7}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(out[i].v[k], expected[i][k]) << i;
+    EXPECT_EQ(out[i].provoking, i < 2 ? 3u : 7u) << i;  // the quad's last vertex provokes
+  }
+  // The outline is v0 v1 v2 v3: (v0 v1 v3) keeps v0->v1 and v3->v0, (v1 v2 v3) keeps v1->v2
+  // and v2->v3; v1-v3 is in neither outline.
+  EXPECT_EQ(out[0].boundary_edges, 0b101);
+  EXPECT_EQ(out[1].boundary_edges, 0b011);
+}
+
 TEST(Assembly, PolygonIsAFanProvokedByItsFirstVertex) {
   expect_primitives(PrimitiveType::Polygon, 5, {{{0, 1, 2}, 0}, {{0, 2, 3}, 0}, {{0, 3, 4}, 0}});
   expect_primitives(PrimitiveType::Polygon, 2, {});

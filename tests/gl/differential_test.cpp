@@ -107,9 +107,10 @@ const Program kPrograms[] = {
     {"lines_points", 0.98, 25.0},    {"state_queries", 0.999, 45.0},
     {"color_types", 0.997, 35.0},    {"clipping", 0.997, 35.0},
     {"normals_scale", 0.997, 35.0},  {"contexts", 0.999, 45.0},
-    {"attrib", 0.999, 45.0},         {"clipped_quad", 0.92, 30.0},  // a gap: docs/GL.md
-    {"fragment_ops", 0.975, 20.0},                                  // gaps: docs/GL.md
-    {"polygon_mode", 0.997, 30.0},
+    {"attrib", 0.999, 45.0},         {"clipped_quad", 0.997, 35.0},
+    {"fragment_ops", 0.975, 20.0},  // gaps: docs/GL.md
+    {"polygon_mode", 0.997, 30.0},   {"quad_split", 0.997, 35.0},
+    {"gears", 0.997, 30.0},
 };
 
 class Differential : public ::testing::TestWithParam<Program> {};

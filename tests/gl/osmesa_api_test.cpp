@@ -182,21 +182,37 @@ TEST(OsMesaApi, IntegerQueriesMapColoursToTheFullRange) {
   EXPECT_EQ(b[2], GL_TRUE);
 }
 
-TEST(OsMesaApi, MatricesReadAsIntegersAreRoundedAndProjectionStackIsTwoDeep) {
+TEST(OsMesaApi, MatricesReadAsIntegersAreRounded) {
   Scoped c(OSMESA_RGBA);
   glScalef(2.6f, 1.0f, 1.0f);
   GLint m[16];
   glGetIntegerv(GL_MODELVIEW_MATRIX, m);
   EXPECT_EQ(m[0], 3);  // GL 2.1 section 6.1.2: rounded (Mesa 22 maps it like a colour)
   EXPECT_EQ(m[15], 1);
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-  glPushMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
-  GLint depth = 0;
-  glGetIntegerv(GL_MAX_PROJECTION_STACK_DEPTH, &depth);
-  EXPECT_EQ(depth, 2);
+}
+
+// Mesa's depths, 32 projection and 10 texture: the stack holds exactly that many matrices,
+// the next push overflows and leaves the stack as it was.
+TEST(OsMesaApi, ProjectionAndTextureStacksAreAsDeepAsMesas) {
+  Scoped c(OSMESA_RGBA);
+  const struct {
+    GLenum mode, depth_query, max_query;
+    GLint max;
+  } stacks[] = {{GL_PROJECTION, GL_PROJECTION_STACK_DEPTH, GL_MAX_PROJECTION_STACK_DEPTH, 32},
+                {GL_TEXTURE, GL_TEXTURE_STACK_DEPTH, GL_MAX_TEXTURE_STACK_DEPTH, 10}};
+  for (const auto& stack : stacks) {
+    glMatrixMode(stack.mode);
+    GLint max = 0;
+    glGetIntegerv(stack.max_query, &max);
+    EXPECT_EQ(max, stack.max);
+    for (GLint i = 1; i < stack.max; ++i) glPushMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glPushMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
+    GLint depth = 0;
+    glGetIntegerv(stack.depth_query, &depth);
+    EXPECT_EQ(depth, stack.max);
+  }
 }
 
 TEST(OsMesaApi, CompileAndExecuteRunsWhileRecording) {

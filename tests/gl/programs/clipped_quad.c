@@ -1,7 +1,7 @@
-/* A known difference, kept measured: a GL_QUADS quad cut by the far plane. Drawn as the two
- * triangles v0-v1-v2 and v0-v2-v3 (clipping.c) softgl and llvmpipe agree exactly; as a quad,
- * llvmpipe's colours across it differ by up to 60/255 (docs/GL.md), as if Mesa split a
- * clipped quad along the other diagonal. */
+/* A GL_QUADS quad cut by the far plane. A quad's two triangles depend on the diagonal: Mesa
+ * splits along v0-v2 when the whole draw is inside the view volume and along v1-v3 when any
+ * vertex of it needs clipping (docs/GL.md "Quads"); with Gouraud colours the two splits differ by
+ * up to 60/255, so this picture fails if softgl picks the other diagonal. */
 #include "common.h"
 
 int main(int argc, char** argv) {

@@ -11,8 +11,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* 128 x 128 unless a program asks for another size before including this file. */
+#ifndef W
 #define W 128
+#endif
+#ifndef H
 #define H 128
+#endif
 
 static OSMesaContext g_ctx;
 static GLubyte g_buffer[W * H * 4];
