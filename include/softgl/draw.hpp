@@ -2,6 +2,7 @@
 // One draw is a value: a snapshot of the state that governs it, a vertex stream and a
 // primitive type. The GL layer and the CLI both build one and hand it to softgl::draw(); the
 // pipeline never reads any other state (docs/ARCHITECTURE.md).
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -46,7 +47,7 @@ enum class FrontFace { CCW, CW };                         // glFrontFace
 // GL's eight comparison functions, used by glDepthFunc and glAlphaFunc alike.
 enum class DepthFunc { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
 
-// glBlendFunc's factors (GL 2.1 table 4.2), without the constant-colour ones.
+// glBlendFunc's factors (GL 2.1 table 4.2).
 enum class BlendFactor {
   Zero,
   One,
@@ -59,6 +60,31 @@ enum class BlendFactor {
   DstAlpha,
   OneMinusDstAlpha,
   SrcAlphaSaturate,
+  ConstantColor,  // the constant-colour factors of the imaging subset read DrawState::blend_color
+  OneMinusConstantColor,
+  ConstantAlpha,
+  OneMinusConstantAlpha,
+};
+
+// glBlendEquation (GL 2.1 section 4.1.8): how the two scaled colours combine. Min and Max
+// ignore the factors.
+enum class BlendEquation { Add, Subtract, ReverseSubtract, Min, Max };
+
+// Fog (GL 2.1 section 3.10): the fragment's colour is blended towards `color` by the factor f
+// of its fog coordinate c: linear f = (end - c) / (end - start), exp f = e^(-density c), exp2
+// f = e^(-(density c)^2), f clamped to [0, 1], C = f C_fragment + (1 - f) C_fog (alpha kept).
+enum class FogMode { Linear, Exp, Exp2 };
+struct FogState {
+  bool enabled = false;
+  FogMode mode = FogMode::Exp;
+  float density = 1.0f;
+  float start = 0.0f;
+  float end = 1.0f;
+  glm::vec4 color{0.0f};
+  // GL_FRAGMENT_DEPTH: c is the fragment's eye distance |z_eye|, interpolated; otherwise c is
+  // `coordinate` (glFogCoord's current value) for every fragment.
+  bool from_fragment_depth = true;
+  float coordinate = 0.0f;
 };
 
 struct Viewport {
@@ -109,6 +135,10 @@ struct DrawState {
   float depth_range_near = 0.0f;  // glDepthRange, clamped to [0, 1]
   float depth_range_far = 1.0f;
   std::optional<PixelRect> scissor;
+  // glClipPlane (GL 2.1 section 2.12): up to 8 planes in eye coordinates; an eye-space point
+  // p is kept where dot(plane, p) >= 0. Bit i of clip_planes_enabled turns plane i on.
+  std::array<glm::vec4, 8> clip_planes{};
+  std::uint8_t clip_planes_enabled = 0;
 
   bool depth_test = false;
   bool depth_write = true;
@@ -137,6 +167,10 @@ struct DrawState {
   bool blend = false;
   BlendFactor blend_src = BlendFactor::One;
   BlendFactor blend_dst = BlendFactor::Zero;
+  BlendEquation blend_equation = BlendEquation::Add;
+  glm::vec4 blend_color{0.0f};  // glBlendColor, clamped to [0, 1]
+
+  FogState fog{};
 
   // glPolygonOffset with GL_POLYGON_OFFSET_FILL (GL 2.1 section 3.5.5): filled triangles'
   // depth moves by factor * max|dz/dx|, |dz/dy| + units * r, r the smallest resolvable

@@ -1,6 +1,7 @@
 #pragma once
 // Clipping in homogeneous clip space against -w <= x, y, z <= w (course text slides 5-9:
 // Cohen-Sutherland outcodes and its four cases; Sutherland-Hodgman for polygons).
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <span>
@@ -27,14 +28,24 @@ inline constexpr Outcode kFar = textbook::kOutFar;        // z >  w
 // (guard >= 1). A guard band larger than the view volume lets triangles that poke out of the
 // viewport skip clipping while the fixed-point rasterizer still cannot overflow; the scissor
 // to the viewport removes the pixels outside. guard = (1, 1) clips exactly to the view volume.
+//
+// Beyond the view volume, up to 8 of glClipPlane's user planes (GL 2.1 section 2.12), given in
+// clip coordinates: a point p is inside user plane i when dot(user[i], p) >= 0. They are cut
+// after the six planes of the view volume, in the order of their numbers.
+inline constexpr int kMaxUserClipPlanes = 8;
 struct ClipPlanes {
   glm::vec2 guard{1.0f, 1.0f};
+  std::array<glm::vec4, kMaxUserClipPlanes> user{};
+  std::uint8_t user_enabled = 0;  // bit i: user plane i is in use
 };
 
 // Outcode against the view volume.
 Outcode compute_outcode(const glm::vec4& clip);
 // Outcode against the guard-band planes in x/y and the real near/far planes.
 Outcode compute_outcode(const glm::vec4& clip, const ClipPlanes& planes);
+// Bit i set: the point is outside enabled user plane i.
+using UserOutcode = std::uint8_t;
+UserOutcode compute_user_outcode(const glm::vec4& clip, const ClipPlanes& planes);
 
 // What the clipper did, for the text's point that intersections are the cost to keep low
 // (slide 6). Each call of the two clippers below (on a polygon of 3 or more vertices) adds 1
@@ -48,10 +59,10 @@ struct ClipCounters {
 
 // Sutherland-Hodgman in homogeneous coordinates: clips the convex polygon `in` against every
 // plane whose bit is set in the OR of its outcodes (against `planes`), in the fixed order near,
-// far, left, right, bottom, top, writing the result to `out` (cleared first; it must not
-// alias `in`). Winding is kept: the result lists its vertices in the same rotational order.
-// A crossing is computed from the edge's inside end towards its outside end and put exactly on
-// the plane, so two triangles sharing an edge get bit-identical new vertices on it (no cracks).
+// far, left, right, bottom, top, then the user planes, writing the result to `out` (cleared first;
+// it must not alias `in`). Winding is kept: the result lists its vertices in the same rotational
+// order. A crossing is computed from the edge's inside end towards its outside end and put exactly
+// on the plane, so two triangles sharing an edge get bit-identical new vertices on it (no cracks).
 // New vertices' varyings come from lerp_varyings. Returns false when fewer than 3 vertices are
 // left. Trivial cases are handled too (all outcodes 0: `out` is a copy of `in`; AND != 0:
 // false, nothing computed), so a caller that already tested the outcodes loses nothing.

@@ -54,4 +54,15 @@ inline ClipVertex intersect(const ClipVertex& inside, const ClipVertex& outside,
   return v;
 }
 
+// The same for a user plane: d = dot(plane, p); the crossing is not snapped, as the plane is
+// not aligned with a coordinate.
+inline ClipVertex intersect_user(const ClipVertex& inside, const ClipVertex& outside,
+                                 float d_inside, float d_outside) {
+  const float t = d_inside / (d_inside - d_outside);
+  ClipVertex v;
+  v.clip = inside.clip + t * (outside.clip - inside.clip);
+  v.varyings = lerp_varyings(inside.varyings, outside.varyings, t);
+  return v;
+}
+
 }  // namespace softgl::clip::detail

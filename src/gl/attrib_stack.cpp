@@ -32,6 +32,7 @@ constexpr Capability kCapabilities[] = {
     {GL_FOG, GL_FOG_BIT},
     {GL_STENCIL_TEST, GL_STENCIL_BUFFER_BIT},
 };
+// The clip-plane enables (GL_ENABLE_BIT and GL_TRANSFORM_BIT) are saved as an array.
 
 }  // namespace
 
@@ -43,6 +44,17 @@ ServerAttribs save_server_attribs(Context& c, GLbitfield mask) {
   s.current_normal = c.current_normal;
   for (const Capability& k : kCapabilities) s.enables.emplace_back(k.cap, *c.capability(k.cap));
   s.light_enabled = c.light_enabled;
+  s.clip_plane_enabled = c.clip_plane_enabled;
+  s.clip_planes = c.clip_planes;
+  s.fog_mode = c.fog_mode;
+  s.fog_coord_src = c.fog_coord_src;
+  s.fog_density = c.fog_density;
+  s.fog_start = c.fog_start;
+  s.fog_end = c.fog_end;
+  s.fog_index = c.fog_index;
+  s.fog_color = c.fog_color;
+  s.draw_buffer = c.draw_buffer;
+  s.read_buffer = c.read_buffer;
   s.depth_func = c.depth_func;
   s.cull_mode = c.cull_mode;
   s.front_face = c.front_face;
@@ -63,6 +75,8 @@ ServerAttribs save_server_attribs(Context& c, GLbitfield mask) {
   s.depth_far = c.depth_far;
   s.clear_depth = c.clear_depth;
   s.clear_color = c.clear_color;
+  s.blend_color = c.blend_color;
+  s.blend_equation = c.blend_equation;
   s.alpha_ref = c.alpha_ref;
   s.polygon_offset_factor = c.polygon_offset_factor;
   s.polygon_offset_units = c.polygon_offset_units;
@@ -81,6 +95,19 @@ void restore_server_attribs(Context& c, const ServerAttribs& s) {
       *c.capability(s.enables[i].first) = s.enables[i].second;
   }
   if (has(GL_ENABLE_BIT | GL_LIGHTING_BIT)) c.light_enabled = s.light_enabled;
+  if (has(GL_ENABLE_BIT | GL_TRANSFORM_BIT)) c.clip_plane_enabled = s.clip_plane_enabled;
+  if (has(GL_TRANSFORM_BIT)) c.clip_planes = s.clip_planes;
+  if (has(GL_FOG_BIT)) {
+    c.fog_mode = s.fog_mode;
+    c.fog_coord_src = s.fog_coord_src;
+    c.fog_density = s.fog_density;
+    c.fog_start = s.fog_start;
+    c.fog_end = s.fog_end;
+    c.fog_index = s.fog_index;
+    c.fog_color = s.fog_color;
+  }
+  if (has(GL_COLOR_BUFFER_BIT)) c.draw_buffer = s.draw_buffer;
+  if (has(GL_PIXEL_MODE_BIT)) c.read_buffer = s.read_buffer;
   if (has(GL_CURRENT_BIT)) {
     c.current_color = s.current_color;
     c.current_normal = s.current_normal;
@@ -98,6 +125,8 @@ void restore_server_attribs(Context& c, const ServerAttribs& s) {
     c.blend_dst = s.blend_dst;
     c.color_mask = s.color_mask;
     c.clear_color = s.clear_color;
+    c.blend_color = s.blend_color;
+    c.blend_equation = s.blend_equation;
   }
   if (has(GL_LIGHTING_BIT)) {
     c.light = s.light;

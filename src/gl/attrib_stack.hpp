@@ -17,13 +17,19 @@ struct ServerAttribs {
   glm::vec3 current_normal;
   std::vector<std::pair<GLenum, bool>> enables;
   std::array<bool, kMaxLights> light_enabled;
+  std::array<bool, kMaxClipPlanes> clip_plane_enabled;
+  std::array<glm::vec4, kMaxClipPlanes> clip_planes;
+  GLenum fog_mode, fog_coord_src, draw_buffer, read_buffer;
+  GLfloat fog_density, fog_start, fog_end, fog_index;
+  glm::vec4 fog_color;
   GLenum depth_func, cull_mode, front_face, shade_model, blend_src, blend_dst, alpha_func,
       polygon_mode_front, polygon_mode_back, color_material_face, color_material_mode, matrix_mode;
   bool depth_mask;
   glm::bvec4 color_mask;
   std::array<GLint, 4> scissor_box, viewport;
   GLclampd depth_near, depth_far, clear_depth;
-  glm::vec4 clear_color;
+  glm::vec4 clear_color, blend_color;
+  GLenum blend_equation;
   GLfloat alpha_ref, polygon_offset_factor, polygon_offset_units, line_width, point_size;
   LightingState light;
   std::map<GLenum, GLenum> hints;

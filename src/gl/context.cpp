@@ -126,6 +126,8 @@ void Context::sync_user_buffer() {
 
 bool* Context::capability(GLenum cap) {
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &light_enabled[cap - GL_LIGHT0];
+  if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes)
+    return &clip_plane_enabled[cap - GL_CLIP_PLANE0];
   switch (cap) {
     case GL_DEPTH_TEST:
       return &depth_test;

@@ -68,6 +68,8 @@ struct UserBuffer {
   bool y_up = true;    // OSMESA_Y_UP
 };
 
+inline constexpr int kMaxClipPlanes = 8;  // GL_MAX_CLIP_PLANES, Mesa's (GL asks for 6)
+
 struct ServerAttribs;  // gl/attrib_stack.hpp
 struct ClientAttribs;
 
@@ -125,6 +127,7 @@ class Context {
        line_smooth = false, point_smooth = false, polygon_smooth = false, fog = false,
        stencil_test = false;
   std::array<bool, kMaxLights> light_enabled{};
+  std::array<bool, kMaxClipPlanes> clip_plane_enabled{};
   // Returns the flag behind `cap`, or null for a capability this layer does not know.
   bool* capability(GLenum cap);
 
@@ -142,11 +145,22 @@ class Context {
   GLclampd clear_depth = 1.0;
   // Stored, not yet drawn (docs/GL.md "Known gaps").
   GLenum blend_src = GL_ONE, blend_dst = GL_ZERO;
+  GLenum blend_equation = GL_FUNC_ADD;
+  glm::vec4 blend_color{0.0f};
   GLenum alpha_func = GL_ALWAYS;
   GLfloat alpha_ref = 0.0f;
   GLenum polygon_mode_front = GL_FILL, polygon_mode_back = GL_FILL;
   GLfloat polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
   GLfloat line_width = 1.0f, point_size = 1.0f;
+  // glClipPlane (section 2.12), in eye coordinates.
+  std::array<glm::vec4, kMaxClipPlanes> clip_planes{};
+  // glFog (section 3.10; fog_api.cpp).
+  GLenum fog_mode = GL_EXP, fog_coord_src = GL_FRAGMENT_DEPTH;
+  GLfloat fog_density = 1.0f, fog_start = 0.0f, fog_end = 1.0f, fog_index = 0.0f;
+  glm::vec4 fog_color{0.0f};
+  // glDrawBuffer / glReadBuffer (section 4.2.1, 4.3.2): OSMesa's one buffer is both the front
+  // and the back buffer, as in Mesa; GL_NONE draws no colour.
+  GLenum draw_buffer = GL_FRONT, read_buffer = GL_FRONT;
 
   // Lighting (lighting.cpp); positions and spot directions in eye coordinates.
   LightingState light;

@@ -114,6 +114,9 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   }
   if (n == 0 || !is_read_type(type)) return c.error(GL_INVALID_ENUM);
   if (format == GL_DEPTH_COMPONENT && c.depth_bits() == 0) return c.error(GL_INVALID_OPERATION);
+  // glReadBuffer(GL_NONE): there is no colour buffer to read (Mesa's behaviour).
+  if (format != GL_DEPTH_COMPONENT && c.read_buffer == GL_NONE)
+    return c.error(GL_INVALID_OPERATION);
   if (!c.bound() || pixels == nullptr) return;
   c.sync_user_buffer();
 

@@ -169,6 +169,10 @@ bool get_state(const Context& c, GLenum pname, StateValue& out) {
       return b.ints({d(c.blend_src)});
     case GL_BLEND_DST:
       return b.ints({d(c.blend_dst)});
+    case GL_BLEND_EQUATION:
+      return b.ints({d(c.blend_equation)});
+    case GL_BLEND_COLOR:
+      return b.vec4(ValueKind::Normalized, c.blend_color);
     case GL_ALPHA_TEST_FUNC:
       return b.ints({d(c.alpha_func)});
     case GL_ALPHA_TEST_REF:
@@ -219,7 +223,30 @@ bool get_state(const Context& c, GLenum pname, StateValue& out) {
     case GL_RGBA_MODE:
       return b.boolean(true);
     case GL_DOUBLEBUFFER:
+    case GL_STEREO:
       return b.boolean(false);
+    case GL_AUX_BUFFERS:
+      return b.ints({0});
+    case GL_DRAW_BUFFER:
+      return b.ints({d(c.draw_buffer)});
+    case GL_READ_BUFFER:
+      return b.ints({d(c.read_buffer)});
+    case GL_MAX_CLIP_PLANES:
+      return b.ints({d(kMaxClipPlanes)});
+    case GL_FOG_MODE:
+      return b.ints({d(c.fog_mode)});
+    case GL_FOG_COORD_SRC:
+      return b.ints({d(c.fog_coord_src)});
+    case GL_FOG_DENSITY:
+      return b.floats({c.fog_density});
+    case GL_FOG_START:
+      return b.floats({c.fog_start});
+    case GL_FOG_END:
+      return b.floats({c.fog_end});
+    case GL_FOG_INDEX:
+      return b.floats({c.fog_index});
+    case GL_FOG_COLOR:
+      return b.vec4(ValueKind::Normalized, c.fog_color);
     case GL_LIST_BASE:
       return b.ints({d(c.list_base)});
     case GL_LIST_INDEX:

@@ -40,13 +40,9 @@ ShadingModel shading_of(GLenum model) {
                                  : ShadingModel::Gouraud;
 }
 
-// glBlendFunc's factor. The constant-colour factors read GL_BLEND_COLOR, which stays at its
-// initial (0, 0, 0, 0) because glBlendColor is not offered: CONSTANT_* is zero, ONE_MINUS_* one.
 BlendFactor blend_factor_of(GLenum f) {
   switch (f) {
     case GL_ZERO:
-    case GL_CONSTANT_COLOR:
-    case GL_CONSTANT_ALPHA:
       return BlendFactor::Zero;
     case GL_SRC_COLOR:
       return BlendFactor::SrcColor;
@@ -66,8 +62,31 @@ BlendFactor blend_factor_of(GLenum f) {
       return BlendFactor::OneMinusDstAlpha;
     case GL_SRC_ALPHA_SATURATE:
       return BlendFactor::SrcAlphaSaturate;
+    case GL_CONSTANT_COLOR:
+      return BlendFactor::ConstantColor;
+    case GL_ONE_MINUS_CONSTANT_COLOR:
+      return BlendFactor::OneMinusConstantColor;
+    case GL_CONSTANT_ALPHA:
+      return BlendFactor::ConstantAlpha;
+    case GL_ONE_MINUS_CONSTANT_ALPHA:
+      return BlendFactor::OneMinusConstantAlpha;
     default:
-      return BlendFactor::One;  // GL_ONE and the ONE_MINUS_CONSTANT_* factors
+      return BlendFactor::One;
+  }
+}
+
+BlendEquation blend_equation_of(GLenum mode) {
+  switch (mode) {
+    case GL_FUNC_SUBTRACT:
+      return BlendEquation::Subtract;
+    case GL_FUNC_REVERSE_SUBTRACT:
+      return BlendEquation::ReverseSubtract;
+    case GL_MIN:
+      return BlendEquation::Min;
+    case GL_MAX:
+      return BlendEquation::Max;
+    default:
+      return BlendEquation::Add;
   }
 }
 
@@ -123,6 +142,24 @@ DrawState make_state(const Context& c, const Framebuffer& target) {
   s.blend = c.blend;
   s.blend_src = blend_factor_of(c.blend_src);
   s.blend_dst = blend_factor_of(c.blend_dst);
+  s.blend_equation = blend_equation_of(c.blend_equation);
+  s.blend_color = c.blend_color;
+  if (c.draw_buffer == GL_NONE) s.color_mask = glm::bvec4(false);  // section 4.2.1
+  for (int i = 0; i < kMaxClipPlanes; ++i) {
+    s.clip_planes[i] = c.clip_planes[i];
+    if (c.clip_plane_enabled[i]) s.clip_planes_enabled |= static_cast<std::uint8_t>(1u << i);
+  }
+  s.fog.enabled = c.fog;
+  s.fog.mode = c.fog_mode == GL_LINEAR ? FogMode::Linear
+               : c.fog_mode == GL_EXP2 ? FogMode::Exp2
+                                       : FogMode::Exp;
+  s.fog.density = c.fog_density;
+  s.fog.start = c.fog_start;
+  s.fog.end = c.fog_end;
+  s.fog.color = c.fog_color;
+  // glFogCoord is not offered, so the current fog coordinate keeps its initial 0.
+  s.fog.from_fragment_depth = c.fog_coord_src == GL_FRAGMENT_DEPTH;
+  s.fog.coordinate = 0.0f;
   s.polygon_offset_fill = c.polygon_offset_fill;
   s.polygon_offset_factor = c.polygon_offset_factor;
   s.polygon_offset_units = c.polygon_offset_units;

@@ -54,7 +54,9 @@ inline void write_color(DrawContext& ctx, std::size_t index, glm::vec4 color) {
   if (ctx.state.blend) {
     color = glm::clamp(color, glm::vec4(0.0f), glm::vec4(1.0f));
     const glm::vec4 dst = glm::vec4(unpack_rgba8(pixel)) / 255.0f;
-    color = output::blend(ctx.state.blend_src, ctx.state.blend_dst, color, dst);
+    color = output::blend(
+        {ctx.state.blend_src, ctx.state.blend_dst, ctx.state.blend_equation, ctx.state.blend_color},
+        color, dst);
   }
   pixel = (pixel & ~ctx.write_mask) | (pack_rgba8(color) & ctx.write_mask);
 }

@@ -6,6 +6,7 @@
 #include "pipeline/primitive_stages.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/line_raster.hpp"
+#include "shade/fog.hpp"
 #include "shade/fragment_shading.hpp"
 
 namespace softgl::pipeline {
@@ -15,17 +16,22 @@ namespace {
 // The colour of a line or point fragment with varyings `v`: lines and points have no back
 // side, so they take the front colour (GL 2.1 section 2.14.1) — unless they are the edges or
 // vertices of a back-facing polygon in line or point mode, which keep the polygon's facing.
+// Fog follows shading (GL 2.1 section 3.10).
 glm::vec4 shade_unfaced(const DrawContext& ctx, const Varyings& v, const Varyings& provoking,
                         bool back_facing) {
+  glm::vec4 color = v.front_color;
   switch (ctx.state.shading) {
     case ShadingModel::Flat:
-      return shade::facing_color(provoking, !back_facing);
+      color = shade::facing_color(provoking, !back_facing);
+      break;
     case ShadingModel::Gouraud:
-      return shade::facing_color(v, !back_facing);
+      color = shade::facing_color(v, !back_facing);
+      break;
     case ShadingModel::Phong:
-      return shade::shade_phong(ctx.state, v, !back_facing);
+      color = shade::shade_phong(ctx.state, v, !back_facing);
+      break;
   }
-  return v.front_color;
+  return shade::apply_fog(ctx.state.fog, color, v.eye_position.z);
 }
 
 // The homogeneous clipper keeps lines inside the guard band, but for coordinates near float's
@@ -81,13 +87,14 @@ void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,
                bool back_facing) {
   const VertexCodes &ca = codes[primitive.v[0]], &cb = codes[primitive.v[1]];
   if (!ca.valid || !cb.valid) return;
-  if (ca.view_volume & cb.view_volume) {  // case 2: both ends outside one plane
+  if ((ca.view_volume & cb.view_volume) || (ca.user & cb.user)) {  // case 2: both ends outside
+                                                                   // one plane
     ++ctx.stats.primitives_trivially_rejected;
     return;
   }
   ClipVertex a = vertices[primitive.v[0]];
   ClipVertex b = vertices[primitive.v[1]];
-  if ((ca.guard_band | cb.guard_band) == 0) {
+  if ((ca.guard_band | cb.guard_band | ca.user | cb.user) == 0) {
     ++ctx.stats.primitives_trivially_accepted;  // case 1
   } else {
     ++ctx.stats.primitives_clipped;  // cases 3 and 4
@@ -132,7 +139,7 @@ void draw_point(DrawContext& ctx, std::span<const ClipVertex> vertices,
                 bool back_facing) {
   const VertexCodes& code = codes[primitive.v[0]];
   if (!code.valid) return;
-  if (code.view_volume != 0) {  // a point outside the view volume is discarded whole
+  if (code.view_volume != 0 || code.user != 0) {  // a point outside is discarded whole
     ++ctx.stats.primitives_trivially_rejected;
     return;
   }

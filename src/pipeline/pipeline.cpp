@@ -91,6 +91,15 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out) {
   ctx.planes.guard =
       glm::vec2(1.0f + 2.0f * raster::kGuardBandPixels / static_cast<float>(vp.width),
                 1.0f + 2.0f * raster::kGuardBandPixels / static_cast<float>(vp.height));
+  // User clip planes in clip coordinates: dot(p_eye, e) = dot(P^-1 c, e) = dot(c, P^-T e), the
+  // projection at the draw (Mesa transforms them the same way).
+  ctx.planes.user_enabled = state.clip_planes_enabled;
+  if (state.clip_planes_enabled != 0) {
+    const glm::mat4 to_clip = glm::transpose(glm::inverse(state.projection));
+    for (int i = 0; i < clip::kMaxUserClipPlanes; ++i) {
+      ctx.planes.user[i] = to_clip * state.clip_planes[i];
+    }
+  }
   ctx.viewport_half_size = glm::vec2(vp.width, vp.height) * 0.5f;
   ctx.viewport_center = glm::vec2(vp.x, vp.y) + ctx.viewport_half_size;
   const float n = std::clamp(state.depth_range_near, 0.0f, 1.0f);
@@ -114,7 +123,8 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out) {
         std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
     codes[i].view_volume = clip::compute_outcode(c);
     codes[i].guard_band = clip::compute_outcode(c, ctx.planes);
-    any_outside_view_volume |= codes[i].view_volume;
+    codes[i].user = clip::compute_user_outcode(c, ctx.planes);
+    any_outside_view_volume |= codes[i].view_volume | codes[i].user;
   }
 
   // Primitive assembly, then each primitive through clipping, culling, raster and merging in

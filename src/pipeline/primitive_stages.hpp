@@ -12,6 +12,7 @@ namespace softgl::pipeline {
 struct VertexCodes {
   clip::Outcode view_volume = 0;  // against -w <= x, y, z <= w: trivial reject
   clip::Outcode guard_band = 0;   // against the guard band in x/y: trivial accept
+  clip::UserOutcode user = 0;     // against the enabled glClipPlane planes: both
   bool valid = true;              // every clip coordinate finite
 };
 

@@ -8,6 +8,7 @@
 #include "pipeline/primitive_stages.hpp"
 #include "raster/scanline_raster.hpp"
 #include "raster/triangle_raster.hpp"
+#include "shade/fog.hpp"
 #include "shade/fragment_shading.hpp"
 
 namespace softgl::pipeline {
@@ -79,21 +80,32 @@ void fill_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& sha
   }
 }
 
+// Fills with `shade(weights)`, fogged when fog is on (GL 2.1 section 3.10: after shading, with
+// the eye depth interpolated perspective-correctly like any varying).
+template <class Shade>
+void fill_fogged_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& shade) {
+  if (!ctx.state.fog.enabled) return fill_triangle(ctx, t, shade);
+  fill_triangle(ctx, t, [&](const PixelWeights& w) {
+    const float eye_z = interpolate(t, w.perspective, &Varyings::eye_position).z;
+    return shade::apply_fog(ctx.state.fog, shade(w), eye_z);
+  });
+}
+
 void fill_shaded_triangle(DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing,
                           const glm::vec4& flat_color) {
   const DrawState& state = ctx.state;
   switch (state.shading) {
     case ShadingModel::Flat:
-      fill_triangle(ctx, t, [&](const PixelWeights&) { return flat_color; });
+      fill_fogged_triangle(ctx, t, [&](const PixelWeights&) { return flat_color; });
       return;
     case ShadingModel::Gouraud: {
       auto color = front_facing ? &Varyings::front_color : &Varyings::back_color;
-      fill_triangle(ctx, t,
-                    [&](const PixelWeights& w) { return interpolate(t, w.perspective, color); });
+      fill_fogged_triangle(
+          ctx, t, [&](const PixelWeights& w) { return interpolate(t, w.perspective, color); });
       return;
     }
     case ShadingModel::Phong:
-      fill_triangle(ctx, t, [&](const PixelWeights& w) {
+      fill_fogged_triangle(ctx, t, [&](const PixelWeights& w) {
         Varyings v;
         v.front_color = interpolate(t, w.perspective, &Varyings::front_color);
         v.eye_position = interpolate(t, w.perspective, &Varyings::eye_position);
@@ -137,13 +149,13 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
   if (!ca.valid || !cb.valid || !cc.valid) return;  // NaN or Inf: nothing sensible to draw
 
   // The text's case 2: all vertices outside one plane -> rejected before any intersection.
-  if (ca.view_volume & cb.view_volume & cc.view_volume) {
+  if ((ca.view_volume & cb.view_volume & cc.view_volume) || (ca.user & cb.user & cc.user)) {
     ++ctx.stats.primitives_trivially_rejected;
     return;
   }
   std::array<ClipVertex, 3> input{vertices[ids[0]], vertices[ids[1]], vertices[ids[2]]};
   std::span<const ClipVertex> polygon = input;
-  if ((ca.guard_band | cb.guard_band | cc.guard_band) == 0) {
+  if ((ca.guard_band | cb.guard_band | cc.guard_band | ca.user | cb.user | cc.user) == 0) {
     ++ctx.stats.primitives_trivially_accepted;  // case 1, within the guard band
   } else {
     ++ctx.stats.primitives_clipped;

@@ -110,7 +110,8 @@ const Program kPrograms[] = {
     {"attrib", 0.999, 45.0},         {"clipped_quad", 0.997, 35.0},
     {"fragment_ops", 0.975, 20.0},  // gaps: docs/GL.md
     {"polygon_mode", 0.997, 30.0},   {"quad_split", 0.997, 35.0},
-    {"gears", 0.997, 30.0},
+    {"gears", 0.997, 30.0},          {"fog", 0.997, 30.0},
+    {"clip_planes", 0.997, 30.0},    {"blend_buffers", 0.997, 35.0},
 };
 
 class Differential : public ::testing::TestWithParam<Program> {};

@@ -19,9 +19,13 @@ Vertices full_quad(const glm::vec4& color, float z = 0.0f) {
   return v;
 }
 
+glm::vec4 blend(BlendFactor src_factor, BlendFactor dst_factor, const glm::vec4& src,
+                const glm::vec4& dst) {
+  return output::blend({src_factor, dst_factor}, src, dst);
+}
+
 TEST(FragmentOps, BlendFactorsFollowTable42) {
   const glm::vec4 src(0.8f, 0.4f, 0.2f, 0.25f), dst(0.2f, 0.6f, 1.0f, 0.5f);
-  using output::blend;
   const glm::vec4 over = blend(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha, src, dst);
   for (int c = 0; c < 4; ++c) EXPECT_FLOAT_EQ(over[c], src[c] * 0.25f + dst[c] * 0.75f);
   const glm::vec4 add = blend(BlendFactor::One, BlendFactor::One, src, dst);
@@ -34,6 +38,35 @@ TEST(FragmentOps, BlendFactorsFollowTable42) {
   const glm::vec4 inv =
       blend(BlendFactor::OneMinusDstAlpha, BlendFactor::OneMinusSrcColor, src, dst);
   EXPECT_FLOAT_EQ(inv.r, 0.8f * 0.5f + 0.2f * 0.2f);
+}
+
+TEST(FragmentOps, ConstantFactorsAndEquations) {
+  const glm::vec4 src(0.8f, 0.4f, 0.2f, 0.25f), dst(0.2f, 0.6f, 1.0f, 0.5f);
+  const glm::vec4 constant(0.5f, 0.25f, 1.0f, 0.75f);
+  using output::BlendState;
+  const glm::vec4 cc =
+      output::blend(BlendState{BlendFactor::ConstantColor, BlendFactor::OneMinusConstantAlpha,
+                               BlendEquation::Add, constant},
+                    src, dst);
+  for (int c = 0; c < 4; ++c) EXPECT_FLOAT_EQ(cc[c], src[c] * constant[c] + dst[c] * 0.25f);
+  const glm::vec4 sub = output::blend(
+      BlendState{BlendFactor::One, BlendFactor::ConstantAlpha, BlendEquation::Subtract, constant},
+      src, dst);
+  EXPECT_FLOAT_EQ(sub.r, 0.8f - 0.2f * 0.75f);
+  EXPECT_FLOAT_EQ(sub.b, 0.0f);  // 0.2 - 0.75 clamps to 0
+  const glm::vec4 rev = output::blend(
+      BlendState{BlendFactor::One, BlendFactor::One, BlendEquation::ReverseSubtract}, src, dst);
+  EXPECT_FLOAT_EQ(rev.g, 0.6f - 0.4f);
+  EXPECT_FLOAT_EQ(rev.r, 0.0f);
+  // Min and Max ignore the factors (GL 2.1 section 4.1.8).
+  const glm::vec4 lo =
+      output::blend(BlendState{BlendFactor::Zero, BlendFactor::Zero, BlendEquation::Min}, src, dst);
+  const glm::vec4 hi =
+      output::blend(BlendState{BlendFactor::Zero, BlendFactor::Zero, BlendEquation::Max}, src, dst);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_FLOAT_EQ(lo[c], std::min(src[c], dst[c]));
+    EXPECT_FLOAT_EQ(hi[c], std::max(src[c], dst[c]));
+  }
 }
 
 TEST(FragmentOps, BlendingThroughThePipeline) {

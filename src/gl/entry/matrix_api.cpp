@@ -14,6 +14,11 @@ glm::mat4 from_array(const auto* m) {
   return out;
 }
 
+// glLoadTransposeMatrix / glMultTransposeMatrix (GL 2.1 section 2.11.2): the array is row-major.
+glm::mat4 from_transposed_array(const auto* m) {
+  return glm::transpose(from_array(m));
+}
+
 void multiply(const glm::mat4& m) {
   call<kCompiled>([=](Context& c) { c.matrices.multiply(m); });
 }
@@ -56,6 +61,42 @@ void GLAPIENTRY glMultMatrixf(const GLfloat* m) {
 }
 void GLAPIENTRY glMultMatrixd(const GLdouble* m) {
   multiply(from_array(m));
+}
+
+void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat* m) {
+  load(from_transposed_array(m));
+}
+void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble* m) {
+  load(from_transposed_array(m));
+}
+void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) {
+  multiply(from_transposed_array(m));
+}
+void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) {
+  multiply(from_transposed_array(m));
+}
+
+// glClipPlane (GL 2.1 section 2.12): the plane is given in object coordinates and kept in eye
+// coordinates, (p1 p2 p3 p4) M^-1 with M the modelview matrix at the call.
+void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation) {
+  const glm::vec4 object(static_cast<float>(equation[0]), static_cast<float>(equation[1]),
+                         static_cast<float>(equation[2]), static_cast<float>(equation[3]));
+  call<kCompiled>([=](Context& c) {
+    if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes)
+      return c.error(GL_INVALID_ENUM);
+    const glm::mat4 inverse = glm::inverse(c.matrices.top(GL_MODELVIEW));
+    c.clip_planes[plane - GL_CLIP_PLANE0] = object * inverse;  // a row vector times M^-1
+  });
+}
+
+void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble* equation) {
+  query<int>(0, [=](Context& c) {
+    if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes)
+      return c.error(GL_INVALID_ENUM), 0;
+    const glm::vec4& p = c.clip_planes[plane - GL_CLIP_PLANE0];
+    for (int i = 0; i < 4; ++i) equation[i] = p[i];
+    return 0;
+  });
 }
 
 void GLAPIENTRY glPushMatrix(void) {

@@ -166,7 +166,7 @@ void GLAPIENTRY glClear(GLbitfield mask) {
       const auto& b = c.scissor_box;
       scissor = softgl::PixelRect{b[0], b[1], b[0] + b[2], b[1] + b[3]};
     }
-    if (mask & GL_COLOR_BUFFER_BIT)
+    if ((mask & GL_COLOR_BUFFER_BIT) && c.draw_buffer != GL_NONE)
       c.framebuffer().clear_color(c.clear_color, c.color_mask, scissor);
     if ((mask & GL_DEPTH_BUFFER_BIT) && c.depth_mask && c.depth_bits() > 0)
       c.framebuffer().clear_depth(static_cast<float>(c.clear_depth), scissor);
@@ -178,6 +178,65 @@ void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) {
     if (!is_blend_factor(sfactor) || !is_blend_factor(dfactor)) return c.error(GL_INVALID_ENUM);
     c.blend_src = sfactor;
     c.blend_dst = dfactor;
+  });
+}
+
+// glDrawBuffer / glReadBuffer (GL 2.1 sections 4.2.1, 4.3.2). OSMesa has one colour buffer,
+// which Mesa's OSMesa presents as both front and back left: every name of it is accepted,
+// right, stereo and aux buffers do not exist (GL_INVALID_OPERATION), anything else is
+// GL_INVALID_ENUM. GL_NONE is accepted by both, as Mesa does.
+GLenum color_buffer_error(GLenum buffer) {
+  switch (buffer) {
+    case GL_NONE:
+    case GL_FRONT:
+    case GL_BACK:
+    case GL_LEFT:
+    case GL_FRONT_LEFT:
+    case GL_BACK_LEFT:
+    case GL_FRONT_AND_BACK:
+      return GL_NO_ERROR;
+    case GL_RIGHT:
+    case GL_FRONT_RIGHT:
+    case GL_BACK_RIGHT:
+      return GL_INVALID_OPERATION;
+    default:
+      return buffer >= GL_AUX0 && buffer < GL_AUX0 + 4 ? GL_INVALID_OPERATION : GL_INVALID_ENUM;
+  }
+}
+
+void GLAPIENTRY glDrawBuffer(GLenum buffer) {
+  call<kCompiled>([=](Context& c) {
+    if (const GLenum e = color_buffer_error(buffer); e != GL_NO_ERROR) return c.error(e);
+    c.draw_buffer = buffer;
+  });
+}
+
+void GLAPIENTRY glReadBuffer(GLenum buffer) {
+  call<kCompiled>([=](Context& c) {
+    if (const GLenum e = color_buffer_error(buffer); e != GL_NO_ERROR) return c.error(e);
+    c.read_buffer = buffer;
+  });
+}
+
+// The imaging subset's blend colour and equations (GL 2.1 section 4.1.8), which Mesa offers.
+void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  call<kCompiled>(
+      [=](Context& c) { c.blend_color = glm::clamp(glm::vec4(r, g, b, a), 0.0f, 1.0f); });
+}
+
+void GLAPIENTRY glBlendEquation(GLenum mode) {
+  call<kCompiled>([=](Context& c) {
+    switch (mode) {
+      case GL_FUNC_ADD:
+      case GL_FUNC_SUBTRACT:
+      case GL_FUNC_REVERSE_SUBTRACT:
+      case GL_MIN:
+      case GL_MAX:
+        c.blend_equation = mode;
+        return;
+      default:
+        return c.error(GL_INVALID_ENUM);
+    }
   });
 }
 
