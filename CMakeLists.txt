@@ -13,6 +13,7 @@ endif()
 option(SOFTGL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SOFTGL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SOFTGL_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(SOFTGL_BUILD_BENCH "Build the benchmarks (bench/, make bench)" ON)
 
 # Warnings are errors everywhere in our own code. No -march=native: the binary must run on
 # other CPUs (see ../shared/docs/toolchain-notes.md); SIMD goes through Highway's dispatch.
@@ -36,6 +37,9 @@ add_subdirectory(src)
 add_subdirectory(apps)
 if(SOFTGL_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(SOFTGL_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 
 if(SOFTGL_BUILD_TESTS)

@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test test-sanitize fuzz clean format
+.PHONY: all deps configure build demo test test-sanitize fuzz bench bench-stages clean format
 
 all: build
 
@@ -29,7 +29,8 @@ test: build
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its own build folder.
 # Leaks inside Assimp (hostile files make it leak; softgl cannot free them) are suppressed.
 test-sanitize: deps
-	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSOFTGL_SANITIZE=ON > /dev/null
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSOFTGL_SANITIZE=ON \
+	  -DSOFTGL_BUILD_BENCH=OFF > /dev/null
 	@cmake --build build-asan -j $(JOBS)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan-assimp.supp \
 	  ctest --test-dir build-asan --output-on-failure -j $(JOBS)
@@ -69,6 +70,16 @@ fuzz: deps
 	  fi; \
 	done; \
 	test -z "$$failed" || { echo "fuzz: failed:$$failed" >&2; exit 1; }
+
+# The whole-frame comparison with Mesa's llvmpipe (docs/PERFORMANCE.md): BENCH_ARGS go to
+# bench_frames (--threads, --rounds, --frames, --size, --scenes, --modes; --help lists them).
+BENCH_ARGS ?=
+bench: build
+	$(BUILD)/bench/bench_frames $(BENCH_ARGS)
+
+# The per-stage micro-benchmarks (Google Benchmark); BENCH_ARGS as for any benchmark binary.
+bench-stages: build
+	$(BUILD)/bench/bench_stages $(BENCH_ARGS)
 
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

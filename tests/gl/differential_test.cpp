@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "output/image_compare.hpp"
 #include "softgl/framebuffer.hpp"
 #include "softgl/image.hpp"
 
@@ -21,23 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Picture {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgba;
-};
+using Picture = softgl::output::RawPicture;
 
 Picture read_picture(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string magic;
-  Picture p;
-  in >> magic >> p.width >> p.height;
-  in.get();
-  if (magic != "SOFTGLIMG" || p.width <= 0 || p.height <= 0) return {};
-  p.rgba.resize(static_cast<std::size_t>(p.width) * static_cast<std::size_t>(p.height) * 4);
-  in.read(reinterpret_cast<char*>(p.rgba.data()), static_cast<std::streamsize>(p.rgba.size()));
-  if (!in) return {};
-  return p;
+  return softgl::output::read_raw_picture(path).value_or(Picture{});
 }
 
 std::string read_text(const fs::path& path) {
@@ -45,31 +33,6 @@ std::string read_text(const fs::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-// The two metrics: the share of pixels whose every channel is within 2/255, and the PSNR
-// over all channels (peak 255; identical pictures count as 99 dB).
-struct Agreement {
-  double within_2 = 0.0;
-  double psnr = 0.0;
-};
-
-Agreement compare(const Picture& a, const Picture& b) {
-  std::size_t close = 0;
-  double squared = 0.0;
-  const std::size_t pixels = a.rgba.size() / 4;
-  for (std::size_t i = 0; i < pixels; ++i) {
-    int worst = 0;
-    for (int c = 0; c < 4; ++c) {
-      const int d = std::abs(int(a.rgba[4 * i + c]) - int(b.rgba[4 * i + c]));
-      worst = std::max(worst, d);
-      squared += double(d) * d;
-    }
-    if (worst <= 2) ++close;
-  }
-  const double mse = squared / double(a.rgba.size());
-  return {double(close) / double(pixels),
-          mse == 0.0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 / mse)};
 }
 
 softgl::Framebuffer to_framebuffer(const Picture& p) {
@@ -149,7 +112,7 @@ TEST_P(Differential, AgreesWithMesa) {
   ASSERT_EQ(soft.width, mesa.width);
   ASSERT_EQ(soft.height, mesa.height);
   ASSERT_EQ(soft.rgba.size(), mesa.rgba.size());
-  const Agreement a = compare(mesa, soft);
+  const softgl::output::Agreement a = softgl::output::compare_pictures(mesa, soft);
   std::printf("[gl] %-16s within 2/255: %.4f%%  PSNR: %.1f dB\n", program.name, 100.0 * a.within_2,
               a.psnr);
   const bool pass = a.within_2 >= program.min_within_2 && a.psnr >= program.min_psnr;

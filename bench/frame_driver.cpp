@@ -1,0 +1,153 @@
+// `make bench`: the whole-frame comparison of docs/PERFORMANCE.md. Runs the same GL program
+// (bench/gl/frame_bench.c) built against Mesa's libOSMesa (llvmpipe, its allocator tuned as the
+// speed issue describes) and against libsoftgl_osmesa, interleaved round by round, and prints
+// the medians, their ratio and how well the two last frames agree.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench_mesh.hpp"
+#include "output/image_compare.hpp"
+#include "softgl/error.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using softgl::bench::BenchMesh;
+
+struct Scene {
+  std::string name;
+  std::string what;
+  // Makes the mesh (called only when its file is not there yet).
+  BenchMesh (*make)(const fs::path& models);
+};
+
+fs::path bunny_path() {
+  return "/usr/share/glmark2/models/bunny.obj";
+}
+
+const Scene kScenes[] = {
+    {"bunny", "Stanford bunny (glmark2-data), 69,666 triangles",
+     [](const fs::path&) { return softgl::bench::from_model(bunny_path()); }},
+    {"dragon", "Stanford dragon scan (../shared/models), 871,414 triangles",
+     [](const fs::path& models) {
+       // Assimp does not read .gz: decompress beside the other scenes first.
+       const fs::path ply = fs::path(SOFTGL_BENCH_SCENES_DIR) / "dragon_vrip.ply";
+       if (!fs::exists(ply)) {
+         const std::string command =
+             "gzip -dc '" + (models / "dragon_vrip.ply.gz").string() + "' > '" + ply.string() + "'";
+         if (std::system(command.c_str()) != 0) throw softgl::Error("cannot decompress the dragon");
+       }
+       return softgl::bench::from_model(ply);
+     }},
+    {"sphere_1m", "sphere, 1M triangles filling the frame",
+     [](const fs::path&) { return softgl::bench::make_sphere(1'000'000); }},
+    {"sphere_6k", "sphere, 6,240 triangles filling the frame (fill-bound)",
+     [](const fs::path&) { return softgl::bench::make_sphere(6'240); }},
+    {"layers", "16 frame-sized lit layers drawn back to front (fill-bound)",
+     [](const fs::path&) { return softgl::bench::make_layers(16); }},
+    {"tiny_1m", "1M separate triangles of about one pixel (geometry-bound)",
+     [](const fs::path&) { return softgl::bench::make_tiny_triangles(1'000'000, 2.0f / 1080.0f); }},
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : v[v.size() / 2];
+}
+
+// Runs one frame_bench and returns its median frame time in ms (NaN on failure).
+double run(const std::string& environment, const fs::path& program, const fs::path& mesh,
+           const std::string& mode, int width, int height, int frames, const fs::path& picture) {
+  std::ostringstream command;
+  command << environment << ' ' << program << ' ' << mesh << ' ' << mode << ' ' << width << ' '
+          << height << ' ' << frames << ' ' << picture;
+  FILE* pipe = popen(command.str().c_str(), "r");
+  if (pipe == nullptr) return NAN;
+  double ms = NAN;
+  if (std::fscanf(pipe, "%lf", &ms) != 1) ms = NAN;
+  if (pclose(pipe) != 0) return NAN;
+  return ms;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"softgl vs Mesa llvmpipe, whole frames of the same GL program"};
+  int threads = 2, rounds = 3, frames = 5;
+  std::string size = "1920x1080";
+  std::vector<std::string> scenes, modes{"flat", "gouraud", "phong"};
+  fs::path models = SOFTGL_SHARED_MODELS_DIR;
+  app.add_option("--threads", threads,
+                 "Threads for both renderers (LP_NUM_THREADS, SOFTGL_THREADS)")
+      ->check(CLI::Range(1, 64));
+  app.add_option("--rounds", rounds, "Interleaved runs of each program per case")
+      ->check(CLI::Range(1, 100));
+  app.add_option("--frames", frames, "Timed frames per run (after 2 warm-up frames)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--size", size, "Frame size WxH");
+  app.add_option("--scenes", scenes, "Scenes (default: all)");
+  app.add_option("--modes", modes, "flat, gouraud, phong");
+  app.add_option("--models", models, "The shared models folder (the dragon)");
+  CLI11_PARSE(app, argc, argv);
+  int width = 0, height = 0;
+  if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0) {
+    std::cerr << "bench: --size must be WxH\n";
+    return 1;
+  }
+
+  const fs::path bin = SOFTGL_BENCH_PROGRAMS_DIR;
+  const fs::path out = SOFTGL_BENCH_SCENES_DIR;
+  fs::create_directories(out);
+  const std::string mesa_env =
+      "GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=" + std::to_string(threads) +
+      " GLIBC_TUNABLES=glibc.malloc.trim_threshold=1073741824:glibc.malloc.mmap_threshold="
+      "268435456";
+  const std::string softgl_env = "SOFTGL_THREADS=" + std::to_string(threads);
+
+  std::printf(
+      "| scene | shading | llvmpipe ms | softgl ms | softgl speed-up | pixels within 2/255 |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  int failures = 0;
+  for (const Scene& scene : kScenes) {
+    if (!scenes.empty() && std::find(scenes.begin(), scenes.end(), scene.name) == scenes.end())
+      continue;
+    const fs::path mesh = out / (scene.name + ".sgmesh");
+    try {
+      if (!fs::exists(mesh)) softgl::bench::write_bench_mesh(scene.make(models), mesh);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench: %s: %s\n", scene.name.c_str(), e.what());
+      ++failures;
+      continue;
+    }
+    for (const std::string& mode : modes) {
+      std::vector<double> mesa_ms, softgl_ms;
+      const fs::path mesa_pic = out / (scene.name + "." + mode + ".mesa.img");
+      const fs::path soft_pic = out / (scene.name + "." + mode + ".softgl.img");
+      for (int r = 0; r < rounds; ++r) {
+        mesa_ms.push_back(run(mesa_env, bin / "mesa" / "frame_bench", mesh, mode, width, height,
+                              frames, mesa_pic));
+        softgl_ms.push_back(run(softgl_env, bin / "softgl" / "frame_bench", mesh, mode, width,
+                                height, frames, soft_pic));
+      }
+      const double m = median(mesa_ms), s = median(softgl_ms);
+      const auto a = softgl::output::read_raw_picture(mesa_pic);
+      const auto b = softgl::output::read_raw_picture(soft_pic);
+      double within = NAN;
+      if (a && b && a->width == b->width && a->height == b->height)
+        within = softgl::output::compare_pictures(*a, *b).within_2;
+      if (std::isnan(m) || std::isnan(s)) ++failures;
+      std::printf("| %s | %s | %.2f | %.2f | %.2fx | %.2f%% |\n", scene.name.c_str(), mode.c_str(),
+                  m, s, m / s, 100.0 * within);
+      std::fflush(stdout);
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
