@@ -40,6 +40,11 @@ void add_scene_options(CLI::App& cmd, SceneArguments& args, const std::string& s
   cmd.add_option("--ambient", args.ambient,
                  "Ambient light R,G,B in [0,1] over the whole scene (GL_LIGHT_MODEL_AMBIENT, the "
                  "text's Ia); default: none");
+  cmd.add_option("--threads", args.threads,
+                 "Threads to render with, 1..256 (the picture is the same for any count); "
+                 "default: the machine's hardware threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   cmd.add_option("--term", args.term,
                  "Lighting term drawn: all | ambient (emission + ambient) | diffuse | specular")
       ->capture_default_str();
@@ -74,6 +79,7 @@ PreparedScene prepare_scene(const SceneArguments& args) {
   if (!args.material.empty()) options.material = parse_material(args.material);
   if (!args.attenuation.empty()) options.attenuation = parse_attenuation(args.attenuation);
   options.term = parse_term(args.term);
+  options.threads = args.threads;
   if (!args.ambient.empty())
     options.ambient_light = glm::vec3(parse_color(args.ambient, "--ambient"));
   ImportOptions import;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "softgl/pipeline.hpp"
 #include "softgl/render.hpp"
 #include "softgl/scene.hpp"
 
@@ -24,6 +25,7 @@ struct SceneArguments {
   std::string attenuation;
   float crease_angle = 180.0f;
   std::string term = "all";
+  int threads = hardware_thread_count();
   std::string ambient;  // empty: no global ambient light
 };
 

@@ -7,8 +7,21 @@
 
 namespace softgl {
 
+// How a draw is run; nothing here changes a pixel or a count.
+struct DrawExecution {
+  // 1: on the calling thread. n > 1: vertex processing, binning and the screen tiles of the
+  // primitive stages on up to n threads (oneTBB); the picture and DrawStats are identical
+  // byte for byte for every n. The textbook scanline rasterizer always runs on one thread.
+  int threads = 1;
+};
+
+// The machine's hardware threads (at least 1, at most 256): the default thread count of the
+// CLI and the GL layer.
+int hardware_thread_count();
+
 // Runs `call` through every stage into `target`. Throws softgl::Error on a malformed call
 // (no state, an index out of range, a viewport larger than Framebuffer::kMaxDimension).
-void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats = nullptr);
+void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats = nullptr,
+          const DrawExecution& execution = {});
 
 }  // namespace softgl

@@ -1,5 +1,8 @@
 #include "gl/arrays.hpp"
 
+#include <algorithm>
+#include <cstdint>
+
 #include "gl/convert.hpp"
 
 namespace softgl::gl {
@@ -67,6 +70,25 @@ bool gather_arrays(const Context& c, std::span<const std::size_t> indices, Verte
     batch.colors.push_back(v.color.value_or(c.current_color));
     batch.texcoords.push_back(v.texcoord.value_or(c.current_texcoord));
   }
+  return true;
+}
+
+bool gather_elements(const Context& c, std::span<const std::size_t> elements, VertexBatch& batch) {
+  batch.clear();
+  if (elements.empty() || !c.vertex_array.enabled) return true;
+  const auto [lo, hi] = std::minmax_element(elements.begin(), elements.end());
+  const std::size_t range = *hi - *lo + 1;
+  bool in_order = range == elements.size();
+  for (std::size_t i = 0; in_order && i < elements.size(); ++i) in_order = elements[i] == *lo + i;
+  if (in_order) return gather_arrays(c, elements, batch);  // glDrawArrays: no indices needed
+  if (range > 2 * elements.size() + 1024 || range > UINT32_MAX) {
+    return gather_arrays(c, elements, batch);  // sparse: fetch only what is drawn
+  }
+  std::vector<std::size_t> all(range);
+  for (std::size_t i = 0; i < range; ++i) all[i] = *lo + i;
+  if (!gather_arrays(c, all, batch)) return false;
+  batch.indices.reserve(elements.size());
+  for (const std::size_t e : elements) batch.indices.push_back(static_cast<std::uint32_t>(e - *lo));
   return true;
 }
 

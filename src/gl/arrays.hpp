@@ -21,6 +21,13 @@ bool fetch_array_vertex(const Context& c, std::size_t index, ArrayVertex& out);
 // The vertices of `indices` in order, appended to `batch`; false as above.
 bool gather_arrays(const Context& c, std::span<const std::size_t> indices, VertexBatch& batch);
 
+// The vertices the array elements `elements` draw, in `batch` (cleared first): the elements
+// from the smallest to the largest index once each, with batch.indices naming them in the
+// order drawn, so that a vertex used by several primitives is fetched and processed once; or,
+// when the indices are sparse (their range much larger than their count), each element in
+// order without indices. False as above.
+bool gather_elements(const Context& c, std::span<const std::size_t> elements, VertexBatch& batch);
+
 // Sets the arrays glInterleavedArrays(format) describes (table 2.5); false for an unknown format.
 bool set_interleaved_arrays(Context& c, GLenum format, GLsizei stride, const void* pointer);
 

@@ -27,11 +27,15 @@ struct VertexBatch {
   std::vector<glm::vec3> normals;
   std::vector<glm::vec4> colors;
   std::vector<glm::vec4> texcoords;
+  // Empty: the vertices are drawn in order. Else the vertices drawn, by index: an indexed
+  // draw keeps its indices so that each vertex is processed once (docs/GL.md "Arrays").
+  std::vector<std::uint32_t> indices;
   void clear() {
     positions.clear();
     normals.clear();
     colors.clear();
     texcoords.clear();
+    indices.clear();
   }
 };
 
@@ -113,6 +117,7 @@ class Context {
   bool in_begin_end = false;
   PrimitiveType begin_mode = PrimitiveType::Points;
   VertexBatch immediate;
+  VertexBatch array_batch;  // the vertices of a vertex-array draw not recorded into a list
   glm::vec4 current_color{1.0f};
   glm::vec3 current_normal{0.0f, 0.0f, 1.0f};
   glm::vec4 current_texcoord{0.0f, 0.0f, 0.0f, 1.0f};

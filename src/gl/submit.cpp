@@ -1,6 +1,8 @@
 // One GL draw as a value: the context's state snapshot turned into a softgl::DrawState, the
 // batch's vertices into a VertexStream, and both handed to softgl::draw (docs/ARCHITECTURE.md).
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <new>
 
 #include "gl/context.hpp"
@@ -10,6 +12,25 @@
 namespace softgl::gl {
 
 namespace {
+
+// SOFTGL_THREADS: the threads every draw of the process may use (1..256; unset or empty: the
+// machine's hardware threads). Read once; a value that is not such a number is reported on
+// stderr once and the default is used, since a library cannot fail a program over it.
+int thread_count() {
+  static const int count = [] {
+    const char* value = std::getenv("SOFTGL_THREADS");
+    if (value == nullptr || *value == '\0') return hardware_thread_count();
+    char* end = nullptr;
+    const long n = std::strtol(value, &end, 10);
+    if (*end != '\0' || n < 1 || n > 256) {
+      std::fprintf(stderr, "softgl: SOFTGL_THREADS='%s' is not a thread count 1..256; using %d\n",
+                   value, hardware_thread_count());
+      return hardware_thread_count();
+    }
+    return static_cast<int>(n);
+  }();
+  return count;
+}
 
 // glPolygonMode's values (validated when set) as the pipeline's (GL 2.1 section 3.5.4).
 PolygonMode polygon_mode_of(GLenum mode) {
@@ -185,8 +206,9 @@ void Context::draw_batch(PrimitiveType type, const VertexBatch& batch) {
   call.vertices.colors = {&batch.colors[0].x, 4, 0, n};
   call.vertices.texcoords = {&batch.texcoords[0].x, 4, 0, n};
   call.vertices.vertex_count = n;
+  call.vertices.indices = batch.indices;
   try {
-    softgl::draw(call, framebuffer());
+    softgl::draw(call, framebuffer(), nullptr, DrawExecution{thread_count()});
   } catch (const softgl::Error&) {
     // The only malformed call this layer can build: a viewport origin beyond the pipeline's
     // +-32768 (raster/fixed_point.hpp). With sizes clamped to 16384 such a viewport lies wholly

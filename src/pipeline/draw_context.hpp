@@ -15,12 +15,21 @@
 namespace softgl::pipeline {
 
 struct DrawContext {
-  DrawContext(const DrawState& s, Framebuffer& t, DrawStats& st) : state(s), target(t), stats(st) {}
+  DrawContext(const DrawState& s, Framebuffer& t, DrawStats& st)
+      : state(s), target(t), stats(st), primitive_stats(&st) {}
 
   const DrawState& state;
   Framebuffer& target;
+  // Counters: per fragment into `stats`; per primitive (assembled, accepted, clipped, culled,
+  // rasterized) into *primitive_stats, which a tiled draw points at the stats of the one tile
+  // that counts the primitive (pipeline.cpp), so that every count is made once.
   DrawStats& stats;
-  PixelRect clip_rect{};      // viewport, framebuffer and scissor intersected
+  DrawStats* primitive_stats;
+  PixelRect clip_rect{};  // viewport, framebuffer and scissor intersected: what is drawn
+  // The pixels this context writes: clip_rect for a whole draw, one tile of it in a tiled
+  // draw. Every decision about a primitive (clipping, setup, line traversal) uses clip_rect,
+  // so a primitive gives each pixel the same fragment whichever tile draws it.
+  PixelRect tile_rect{};
   clip::ClipPlanes planes{};  // the guard band (raster/fixed_point.hpp)
   glm::vec2 viewport_center{0.0f};
   glm::vec2 viewport_half_size{0.0f};

@@ -89,18 +89,18 @@ void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,
   if (!ca.valid || !cb.valid) return;
   if ((ca.view_volume & cb.view_volume) || (ca.user & cb.user)) {  // case 2: both ends outside
                                                                    // one plane
-    ++ctx.stats.primitives_trivially_rejected;
+    ++ctx.primitive_stats->primitives_trivially_rejected;
     return;
   }
   ClipVertex a = vertices[primitive.v[0]];
   ClipVertex b = vertices[primitive.v[1]];
   if ((ca.guard_band | cb.guard_band | ca.user | cb.user) == 0) {
-    ++ctx.stats.primitives_trivially_accepted;  // case 1
+    ++ctx.primitive_stats->primitives_trivially_accepted;  // case 1
   } else {
-    ++ctx.stats.primitives_clipped;  // cases 3 and 4
+    ++ctx.primitive_stats->primitives_clipped;  // cases 3 and 4
     clip::ClipCounters counters;
     const bool kept = clip::clip_line_homogeneous(a, b, ctx.planes, &counters);
-    ctx.stats.clip_intersections += counters.intersections;
+    ctx.primitive_stats->clip_intersections += counters.intersections;
     if (!kept) return;
   }
   WindowVertex wa, wb;
@@ -119,15 +119,15 @@ void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,
       return shade_unfaced(ctx, lerp_varyings(wa.varyings, wb.varyings, qb / (qa + qb)), provoking,
                            back_facing);
     };
+    const PixelRect& r = ctx.tile_rect;
     if (width == 1) {
-      process_fragment(ctx, x, y, z, shade);
+      if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) process_fragment(ctx, x, y, z, shade);
       return;
     }
     // GL 2.1 section 3.4.2.1: an x-major wide line covers, in each column, the fragments
     // y - (w-1)/2 ... of the thin line's row; y-major lines the same along rows.
     for (int k = -below; k < width - below; ++k) {
       const int fx = x_major ? x : x + k, fy = x_major ? y + k : y;
-      const PixelRect& r = ctx.clip_rect;
       if (fx < r.x0 || fx >= r.x1 || fy < r.y0 || fy >= r.y1) continue;
       process_fragment(ctx, fx, fy, z, shade);
     }
@@ -140,15 +140,15 @@ void draw_point(DrawContext& ctx, std::span<const ClipVertex> vertices,
   const VertexCodes& code = codes[primitive.v[0]];
   if (!code.valid) return;
   if (code.view_volume != 0 || code.user != 0) {  // a point outside is discarded whole
-    ++ctx.stats.primitives_trivially_rejected;
+    ++ctx.primitive_stats->primitives_trivially_rejected;
     return;
   }
-  ++ctx.stats.primitives_trivially_accepted;
+  ++ctx.primitive_stats->primitives_trivially_accepted;
   WindowVertex w;
   if (!to_window(ctx, vertices[primitive.v[0]], w)) return;
   const glm::vec4 color =
       shade_unfaced(ctx, w.varyings, vertices[primitive.provoking].varyings, back_facing);
-  raster::for_each_point_fragment(w.xy, ctx.state.point_size, ctx.clip_rect, [&](int x, int y) {
+  raster::for_each_point_fragment(w.xy, ctx.state.point_size, ctx.tile_rect, [&](int x, int y) {
     process_fragment(ctx, x, y, w.z, [&] { return color; });
   });
 }

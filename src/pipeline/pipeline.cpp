@@ -9,6 +9,7 @@
 
 #include "assembly/assembly.hpp"
 #include "pipeline/primitive_stages.hpp"
+#include "pipeline/tiled_draw.hpp"
 #include "raster/fixed_point.hpp"
 #include "softgl/error.hpp"
 #include "vertex/vertex_processing.hpp"
@@ -60,6 +61,12 @@ PixelRect clip_rect_of(const DrawState& state, const Framebuffer& target) {
   return r;
 }
 
+struct DrawBuffers {
+  std::vector<ClipVertex> vertices;
+  std::vector<pipeline::VertexCodes> codes;
+  std::vector<assembly::Primitive> primitives;
+};
+
 std::uint32_t color_write_mask(glm::bvec4 mask) {
   std::uint32_t bits = 0;
   for (int c = 0; c < 4; ++c) {
@@ -70,23 +77,43 @@ std::uint32_t color_write_mask(glm::bvec4 mask) {
 
 }  // namespace
 
-void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out) {
+void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
+          const DrawExecution& execution) {
   validate(call, target);
   const DrawState& state = *call.state;
+  const int threads =
+      state.raster == RasterMethod::Scanline ? 1 : std::clamp(execution.threads, 1, 256);
   const VertexStream& stream = call.vertices;
   DrawStats stats;
 
   // Vertex processing: every vertex the draw can reference, once.
   const std::size_t vertex_total =
       stream.indices.empty() ? stream.vertex_count : stream.positions.count;
-  std::vector<ClipVertex> vertices;
-  vertex::process_vertices(state, stream, vertex_total, vertices);
+  // The per-draw buffers are kept by the thread between draws (cleared, capacity kept): a
+  // program drawing the same mesh every frame allocates, and faults in, nothing once warm.
+  // Plain references to them, because a lambda run on a worker thread that named the
+  // thread_local itself would get that thread's own copy.
+  thread_local DrawBuffers buffers;
+  std::vector<ClipVertex>& vertices = buffers.vertices;
+  std::vector<pipeline::VertexCodes>& codes = buffers.codes;
+  std::vector<assembly::Primitive>& primitives = buffers.primitives;
+  if (threads == 1) {
+    vertex::process_vertices(state, stream, vertex_total, vertices);
+  } else {
+    const vertex::VertexTransforms transforms = vertex::make_transforms(state);
+    vertices.resize(vertex_total);
+    pipeline::parallel_for_range(vertex_total, 4096, threads, [&](std::size_t i0, std::size_t i1) {
+      for (std::size_t i = i0; i < i1; ++i)
+        vertices[i] = vertex::process_vertex(state, transforms, stream, i);
+    });
+  }
   stats.vertices_processed = vertex_total;
 
   // The guard band: x/y clipping only where a vertex leaves kGuardBandPixels around the
   // viewport (raster/fixed_point.hpp explains why the rasterizer is exact inside it).
   pipeline::DrawContext ctx(state, target, stats);
   ctx.clip_rect = clip_rect_of(state, target);
+  ctx.tile_rect = ctx.clip_rect;
   const Viewport& vp = state.viewport;
   ctx.planes.guard =
       glm::vec2(1.0f + 2.0f * raster::kGuardBandPixels / static_cast<float>(vp.width),
@@ -115,7 +142,7 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out) {
   }
 
   // Outcodes, once per vertex (the text's Cohen-Sutherland codes, slide 8, in 3D).
-  std::vector<pipeline::VertexCodes> codes(vertices.size());
+  codes.assign(vertices.size(), pipeline::VertexCodes{});
   clip::Outcode any_outside_view_volume = 0;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const glm::vec4& c = vertices[i].clip;
@@ -129,7 +156,7 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out) {
 
   // Primitive assembly, then each primitive through clipping, culling, raster and merging in
   // draw order (the order is what makes the picture deterministic).
-  std::vector<assembly::Primitive> primitives;
+  primitives.clear();
   const std::size_t elements = stream.indices.empty() ? stream.vertex_count : stream.indices.size();
   // Quads split as llvmpipe splits them: along v1-v3 in a draw that needs clipping
   // (assembly.hpp, QuadSplit).
@@ -138,6 +165,11 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out) {
                                              : assembly::QuadSplit::AlongV0V2;
   assembly::assemble_primitives(call.primitive, elements, stream.indices, primitives, quad_split);
   stats.primitives_assembled = primitives.size();
+  if (threads > 1) {
+    pipeline::draw_primitives_tiled(ctx, vertices, codes, primitives, threads);
+    if (stats_out) *stats_out = stats;
+    return;
+  }
   for (const assembly::Primitive& p : primitives) {
     switch (p.count) {
       case 3:

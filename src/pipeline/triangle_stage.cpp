@@ -64,7 +64,7 @@ template <class Shade>
 void fill_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& shade) {
   const double inv_twice_area = 1.0 / static_cast<double>(t.twice_area);
   const float depth_offset = ctx.state.polygon_offset_fill ? polygon_offset(ctx.state, t) : 0.0f;
-  ++ctx.stats.triangles_rasterized;
+  ++ctx.primitive_stats->triangles_rasterized;
   auto fragment = [&](int x, int y, const raster::EdgeValues& e) {
     const PixelWeights w = weights_at(t, e, inv_twice_area);
     // z0 + b1 (z1 - z0) + b2 (z2 - z0): a triangle of constant depth gets exactly that depth
@@ -74,9 +74,9 @@ void fill_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& sha
     process_fragment(ctx, x, y, z + depth_offset, [&] { return shade(w); });
   };
   if (ctx.state.raster == RasterMethod::Scanline) {
-    raster::for_each_covered_pixel_scanline(t, ctx.clip_rect, ctx.scanline_filler, fragment);
+    raster::for_each_covered_pixel_scanline(t, ctx.tile_rect, ctx.scanline_filler, fragment);
   } else {
-    raster::for_each_covered_pixel(t, ctx.clip_rect, fragment);
+    raster::for_each_covered_pixel(t, ctx.tile_rect, fragment);
   }
 }
 
@@ -150,18 +150,18 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
 
   // The text's case 2: all vertices outside one plane -> rejected before any intersection.
   if ((ca.view_volume & cb.view_volume & cc.view_volume) || (ca.user & cb.user & cc.user)) {
-    ++ctx.stats.primitives_trivially_rejected;
+    ++ctx.primitive_stats->primitives_trivially_rejected;
     return;
   }
   std::array<ClipVertex, 3> input{vertices[ids[0]], vertices[ids[1]], vertices[ids[2]]};
   std::span<const ClipVertex> polygon = input;
   if ((ca.guard_band | cb.guard_band | cc.guard_band | ca.user | cb.user | cc.user) == 0) {
-    ++ctx.stats.primitives_trivially_accepted;  // case 1, within the guard band
+    ++ctx.primitive_stats->primitives_trivially_accepted;  // case 1, within the guard band
   } else {
-    ++ctx.stats.primitives_clipped;
+    ++ctx.primitive_stats->primitives_clipped;
     clip::ClipCounters counters;
     const bool kept = clip::clip_polygon_homogeneous(input, ctx.planes, ctx.clipped, &counters);
-    ctx.stats.clip_intersections += counters.intersections;
+    ctx.primitive_stats->clip_intersections += counters.intersections;
     if (!kept) return;
     polygon = ctx.clipped;
   }
@@ -187,7 +187,7 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
   const bool front_facing = cull::is_front_facing(area, ctx.state.front_face);
   const bool culled = cull::is_culled(front_facing, ctx.state.cull);
   if (culled) {
-    ++ctx.stats.triangles_culled;
+    ++ctx.primitive_stats->triangles_culled;
     if (!ctx.state.show_culled_as) return;
   }
   const PolygonMode mode =

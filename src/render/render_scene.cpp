@@ -101,7 +101,7 @@ Framebuffer render_scene(const Scene& scene, const RenderOptions& options, DrawS
     }
     call.vertices.indices = mesh.indices;
     DrawStats s;
-    draw(call, target, &s);
+    draw(call, target, &s, DrawExecution{options.threads});
     total += s;
   }
   if (stats) *stats = total;

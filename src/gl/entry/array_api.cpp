@@ -73,11 +73,16 @@ bool reads_mapped_buffer(const Context& c) {
 // Reads `indices` from the arrays now and draws them when the command executes.
 void draw_elements_now(Context& c, GLenum error, GLenum mode, std::vector<std::size_t> indices) {
   if (error == GL_NO_ERROR && reads_mapped_buffer(c)) error = GL_INVALID_OPERATION;
-  auto batch = std::make_shared<VertexBatch>();
-  if (error == GL_NO_ERROR && !gather_arrays(c, indices, *batch)) batch->clear();
+  // A draw recorded into a display list keeps its vertices (section 5.4: arrays are read at
+  // compile time); one executed at once reuses the context's batch, so that drawing a mesh
+  // every frame allocates nothing once warm.
+  std::shared_ptr<VertexBatch> recorded;
+  if (c.compiling_list != 0) recorded = std::make_shared<VertexBatch>();
+  VertexBatch& batch = recorded ? *recorded : c.array_batch;
+  if (error != GL_NO_ERROR || !gather_elements(c, indices, batch)) batch.clear();
   call<kCompiled>([=](Context& ctx) {
     if (error != GL_NO_ERROR) return ctx.error(error);
-    ctx.draw_batch(static_cast<PrimitiveType>(mode), *batch);
+    ctx.draw_batch(static_cast<PrimitiveType>(mode), recorded ? *recorded : ctx.array_batch);
   });
 }
 

@@ -1,0 +1,214 @@
+// Binning and tiles. Pass 1 (parallel over fixed chunks of primitives): each primitive's
+// conservative window-space bounding box, widened for wide lines and large points, gives the
+// tiles it may touch; it is appended to that tile's list for its chunk. Pass 2 (parallel over
+// tiles): a tile walks the chunks in order and draws each listed primitive through the usual
+// stages with its writes limited to the tile (DrawContext::tile_rect). The chunks are a fixed
+// size, not a share per thread, so the bins — and so the picture and the counts — do not
+// depend on the thread count.
+#include "pipeline/tiled_draw.hpp"
+
+#include "softgl/pipeline.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace softgl::pipeline {
+
+namespace {
+
+constexpr std::size_t kChunkPrimitives = 16384;
+
+// One arena per thread count, made once: creating worker threads per draw would cost more
+// than small draws take.
+tbb::task_arena& arena_for(int threads) {
+  static std::mutex mutex;
+  static std::map<int, std::unique_ptr<tbb::task_arena>> arenas;
+  // More threads than the machine has only oversubscribes it (and oneTBB would refuse the
+  // workers): the arena is capped at the hardware threads. The picture does not change.
+  threads = std::min(threads, hardware_thread_count());
+  const std::lock_guard lock(mutex);
+  auto& arena = arenas[threads];
+  if (!arena) arena = std::make_unique<tbb::task_arena>(threads);
+  return *arena;
+}
+
+struct TileGrid {
+  PixelRect area;  // the draw's clip rect
+  int columns = 0, rows = 0;
+  PixelRect tile(int index) const {
+    const int tx = index % columns, ty = index / columns;
+    const int x0 = area.x0 + tx * kTileSize, y0 = area.y0 + ty * kTileSize;
+    return {x0, y0, std::min(x0 + kTileSize, area.x1), std::min(y0 + kTileSize, area.y1)};
+  }
+};
+
+// The tiles [tx0, tx1) x [ty0, ty1) that `p` may write. A primitive that writes nothing but
+// still goes through the stages in the serial loop (and is counted there: accepted, culled,
+// set up) gets tile 0 alone; `rejected` marks one the serial loop rejects on its outcodes.
+struct TileRange {
+  int tx0 = 0, ty0 = 0, tx1 = 1, ty1 = 1;
+  bool skipped = false;   // a vertex is not finite: no stage looks at it
+  bool rejected = false;  // trivially rejected (the text's case 2)
+};
+
+TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid,
+                   std::span<const ClipVertex> vertices, std::span<const VertexCodes> codes,
+                   const assembly::Primitive& p) {
+  clip::Outcode all_outside = 0xff, needs_clipping = 0;
+  std::uint8_t all_user_outside = 0xff;
+  for (int k = 0; k < p.count; ++k) {
+    const VertexCodes& c = codes[p.v[k]];
+    if (!c.valid) return {.skipped = true};
+    all_outside &= c.view_volume;
+    all_user_outside &= c.user;
+    needs_clipping |= c.guard_band | c.user;
+  }
+  if (all_outside != 0 || all_user_outside != 0) return {.rejected = true};
+  const PixelRect& a = grid.area;
+  PixelRect box = a;
+  if (needs_clipping == 0) {
+    // Inside the guard band: every vertex has a window position, and the primitive lies in
+    // their bounding box, widened by what a wide line or a large point adds around it.
+    float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    for (int k = 0; k < p.count; ++k) {
+      WindowVertex w;
+      if (!to_window(ctx, vertices[p.v[k]], w)) return {};  // dropped in the stage
+      x0 = std::min(x0, w.xy.x), y0 = std::min(y0, w.xy.y);
+      x1 = std::max(x1, w.xy.x), y1 = std::max(y1, w.xy.y);
+    }
+    const float margin =
+        std::max(ctx.state.line_width, ctx.state.point_size) * 0.5f + 2.0f;  // + rounding
+    box.x0 = std::max(a.x0, static_cast<int>(std::floor(x0 - margin)));
+    box.y0 = std::max(a.y0, static_cast<int>(std::floor(y0 - margin)));
+    box.x1 = std::min(a.x1, static_cast<int>(std::ceil(x1 + margin)) + 1);
+    box.y1 = std::min(a.y1, static_cast<int>(std::ceil(y1 + margin)) + 1);
+    if (box.x0 >= box.x1 || box.y0 >= box.y1) return {};  // off the target: writes nothing
+  }
+  return {(box.x0 - a.x0) / kTileSize,
+          (box.y0 - a.y0) / kTileSize,
+          (box.x1 - 1 - a.x0) / kTileSize + 1,
+          (box.y1 - 1 - a.y0) / kTileSize + 1,
+          false,
+          false};
+}
+
+void dispatch(DrawContext& ctx, std::span<const ClipVertex> vertices,
+              std::span<const VertexCodes> codes, const assembly::Primitive& p) {
+  switch (p.count) {
+    case 3:
+      draw_triangle(ctx, vertices, codes, p);
+      break;
+    case 2:
+      draw_line(ctx, vertices, codes, p);
+      break;
+    default:
+      draw_point(ctx, vertices, codes, p);
+      break;
+  }
+}
+
+}  // namespace
+
+void parallel_for_range(std::size_t count, std::size_t grain, int threads,
+                        const std::function<void(std::size_t, std::size_t)>& body) {
+  if (threads <= 1 || count <= grain) {
+    body(0, count);
+    return;
+  }
+  arena_for(threads).execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, grain),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+  });
+}
+
+void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
+                           std::span<const VertexCodes> codes,
+                           std::span<const assembly::Primitive> primitives, int threads) {
+  TileGrid grid;
+  grid.area = ctx.clip_rect;
+  grid.columns = (grid.area.x1 - grid.area.x0 + kTileSize - 1) / kTileSize;
+  grid.rows = (grid.area.y1 - grid.area.y0 + kTileSize - 1) / kTileSize;
+  const std::size_t tiles = static_cast<std::size_t>(grid.columns) * grid.rows;
+  const std::size_t chunks = (primitives.size() + kChunkPrimitives - 1) / kChunkPrimitives;
+
+  // Pass 1: bins[chunk * tiles + tile] lists the chunk's primitives that may touch the tile;
+  // owner[primitive] is the first of its tiles, the one that counts it.
+  // Kept by the calling thread between draws, cleared with their capacity kept (named through
+  // plain references: in the worker threads' lambdas a thread_local would be their own).
+  thread_local std::vector<std::vector<std::uint32_t>> kept_bins;
+  thread_local std::vector<std::uint32_t> kept_owner;
+  std::vector<std::vector<std::uint32_t>>& bins = kept_bins;
+  std::vector<std::uint32_t>& owner = kept_owner;
+  if (bins.size() < chunks * tiles) bins.resize(chunks * tiles);
+  for (std::size_t b = 0; b < chunks * tiles; ++b) bins[b].clear();
+  owner.assign(primitives.size(), UINT32_MAX);
+  std::vector<std::uint64_t> rejected(chunks, 0);
+  parallel_for_range(chunks, 1, threads, [&](std::size_t first, std::size_t last) {
+    for (std::size_t chunk = first; chunk < last; ++chunk) {
+      const std::size_t end = std::min(primitives.size(), (chunk + 1) * kChunkPrimitives);
+      for (std::size_t i = chunk * kChunkPrimitives; i < end; ++i) {
+        const TileRange r = tiles_of(ctx, grid, vertices, codes, primitives[i]);
+        if (r.skipped) continue;
+        if (r.rejected) {
+          ++rejected[chunk];  // counted here, as the serial loop counts it in the stage
+          continue;
+        }
+        owner[i] = static_cast<std::uint32_t>(r.ty0 * grid.columns + r.tx0);
+        for (int ty = r.ty0; ty < r.ty1; ++ty) {
+          for (int tx = r.tx0; tx < r.tx1; ++tx) {
+            bins[chunk * tiles + static_cast<std::size_t>(ty * grid.columns + tx)].push_back(
+                static_cast<std::uint32_t>(i));
+          }
+        }
+      }
+    }
+  });
+
+  // Pass 2: the tiles, each with a context of its own (counters, scratch) writing only its
+  // pixels; per-primitive counts go to the owner tile's counters, the rest are dropped.
+  std::vector<DrawStats> tile_stats(tiles);
+  parallel_for_range(tiles, 1, threads, [&](std::size_t first, std::size_t last) {
+    DrawStats not_counted;
+    for (std::size_t tile = first; tile < last; ++tile) {
+      DrawContext t(ctx.state, ctx.target, tile_stats[tile]);
+      t.clip_rect = ctx.clip_rect;
+      t.tile_rect = grid.tile(static_cast<int>(tile));
+      t.planes = ctx.planes;
+      t.viewport_center = ctx.viewport_center;
+      t.viewport_half_size = ctx.viewport_half_size;
+      t.depth_scale = ctx.depth_scale;
+      t.depth_offset = ctx.depth_offset;
+      t.write_mask = ctx.write_mask;
+      t.fragment_counts = ctx.fragment_counts;
+      t.depth_steps = ctx.depth_steps;
+      for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+        for (const std::uint32_t i : bins[chunk * tiles + tile]) {
+          t.primitive_stats = owner[i] == tile ? &tile_stats[tile] : &not_counted;
+          dispatch(t, vertices, codes, primitives[i]);
+        }
+      }
+    }
+  });
+
+  for (const std::uint64_t n : rejected) ctx.stats.primitives_trivially_rejected += n;
+  for (const DrawStats& s : tile_stats) ctx.stats += s;
+}
+
+}  // namespace softgl::pipeline
+
+namespace softgl {
+
+int hardware_thread_count() {
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
+}
+
+}  // namespace softgl

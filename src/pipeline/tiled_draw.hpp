@@ -1,0 +1,26 @@
+#pragma once
+// The threaded form of a draw's primitive loop: primitives binned to screen tiles, tiles drawn
+// in parallel, each drawing its primitives in draw order (docs/ARCHITECTURE.md "Threads").
+#include <functional>
+#include <span>
+
+#include "assembly/assembly.hpp"
+#include "pipeline/primitive_stages.hpp"
+
+namespace softgl::pipeline {
+
+inline constexpr int kTileSize = 64;  // pixels a side
+
+// Draws `primitives` as the serial loop does, on up to `threads` threads, with the same pixels
+// and the same counts in ctx.stats whatever the thread count: every pixel belongs to one tile,
+// and a tile applies the primitives that touch it in their order. Each primitive's
+// per-primitive counts are made by the first tile it is binned to.
+void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
+                           std::span<const VertexCodes> codes,
+                           std::span<const assembly::Primitive> primitives, int threads);
+
+// Runs body(i) for i in [0, count) on up to `threads` threads (oneTBB), in chunks of `grain`.
+void parallel_for_range(std::size_t count, std::size_t grain, int threads,
+                        const std::function<void(std::size_t, std::size_t)>& body);
+
+}  // namespace softgl::pipeline

@@ -1,0 +1,155 @@
+// The threaded draw (DrawExecution::threads > 1: vertex processing in parallel, primitives
+// binned to 64x64 tiles drawn in parallel) gives the same colour and depth bytes and the same
+// DrawStats as the serial loop, for every thread count, over random scenes that exercise each
+// stage: clipping (near plane, guard band, user planes), culling, every primitive type, wide
+// lines, large points, polygon modes, blending, depth, scissor, fog, flat/Gouraud/Phong.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "draw_helpers.hpp"
+
+namespace softgl {
+namespace {
+
+struct Scene {
+  DrawState state;
+  PrimitiveType type = PrimitiveType::Triangles;
+  test::Vertices vertices;
+};
+
+Scene random_scene(std::uint32_t seed, int width, int height) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), wide(-1.6f, 1.6f);
+  Scene s;
+  s.state.viewport = {0, 0, width, height};
+  const float t = 0.6f;  // a frustum, so that some vertices go behind the near plane
+  s.state.projection = glm::mat4(0.0f);
+  s.state.projection[0][0] = 1.0f / t;
+  s.state.projection[1][1] = 1.0f / t;
+  s.state.projection[2][2] = -1.2f;
+  s.state.projection[2][3] = -1.0f;
+  s.state.projection[3][2] = -0.4f;
+  s.state.modelview[3] = glm::vec4(0.0f, 0.0f, -2.0f, 1.0f);
+  const PrimitiveType types[] = {PrimitiveType::Triangles, PrimitiveType::TriangleStrip,
+                                 PrimitiveType::Quads,     PrimitiveType::Polygon,
+                                 PrimitiveType::Lines,     PrimitiveType::LineLoop,
+                                 PrimitiveType::Points,    PrimitiveType::QuadStrip};
+  s.type = types[seed % std::size(types)];
+  // The rest of the state drawn independently of the type, so every combination occurs.
+  auto chance = [&](float p) { return unit(rng) < p; };
+  s.state.depth_test = chance(0.7f);
+  s.state.cull = chance(0.3f) ? CullMode::Back : CullMode::None;
+  const float shading = unit(rng);
+  s.state.shading = shading < 0.2f   ? ShadingModel::Flat
+                    : shading < 0.5f ? ShadingModel::Phong
+                                     : ShadingModel::Gouraud;
+  s.state.lighting = chance(0.5f);
+  s.state.light.lights[0].enabled = true;
+  s.state.light.lights[0].position = glm::vec4(1.0f, 2.0f, 1.0f, 0.0f);
+  s.state.blend = chance(0.2f);
+  s.state.blend_src = BlendFactor::SrcAlpha;
+  s.state.blend_dst = BlendFactor::OneMinusSrcAlpha;
+  s.state.line_width = chance(0.5f) ? 7.0f : 1.0f;
+  s.state.point_size = chance(0.5f) ? 9.0f : 1.0f;
+  if (chance(0.25f)) s.state.polygon_mode_front = PolygonMode::Line;
+  if (chance(0.25f)) s.state.polygon_mode_back = PolygonMode::Point;
+  if (chance(0.15f)) s.state.scissor = PixelRect{13, 21, width - 40, height - 7};
+  if (chance(0.2f)) {
+    s.state.clip_planes[1] = glm::vec4(1.0f, 0.3f, 0.0f, 0.2f);
+    s.state.clip_planes_enabled = 0b10;
+  }
+  s.state.fog.enabled = chance(0.15f);
+  s.state.fog.density = 0.4f;
+  const int count = 60 + static_cast<int>(seed % 40) * 4;
+  for (int i = 0; i < count; ++i) {
+    // Mostly in view, some far outside (the guard band), some behind the eye.
+    const float z = unit(rng) < 0.1f ? 2.5f : wide(rng);
+    const float reach = unit(rng) < 0.05f ? 400.0f : 1.0f;
+    s.vertices.positions.emplace_back(wide(rng) * reach, wide(rng) * reach, z, 1.0f);
+    s.vertices.colors.emplace_back(unit(rng), unit(rng), unit(rng), unit(rng));
+    s.vertices.normals.push_back(glm::normalize(glm::vec3(wide(rng), wide(rng), 1.0f)));
+  }
+  return s;
+}
+
+struct Result {
+  Framebuffer fb;
+  DrawStats stats;
+};
+
+Result render(const Scene& scene, int threads, int width, int height) {
+  Result r{Framebuffer(width, height), {}};
+  r.fb.clear_color({0.1f, 0.2f, 0.3f, 1.0f});
+  r.fb.clear_depth(1.0f);
+  const test::Vertices& v = scene.vertices;
+  DrawCall call;
+  call.primitive = scene.type;
+  call.state = &scene.state;
+  call.vertices.positions = {&v.positions[0].x, 4, sizeof(glm::vec4), v.positions.size()};
+  call.vertices.colors = {&v.colors[0].x, 4, sizeof(glm::vec4), v.colors.size()};
+  call.vertices.normals = {&v.normals[0].x, 3, sizeof(glm::vec3), v.normals.size()};
+  call.vertices.vertex_count = v.positions.size();
+  // Twice, so that the second draw blends and depth-tests against the first.
+  for (int pass = 0; pass < 2; ++pass) {
+    DrawStats s;
+    draw(call, r.fb, &s, DrawExecution{threads});
+    r.stats += s;
+  }
+  return r;
+}
+
+void expect_same(const Result& a, const Result& b) {
+  const std::size_t pixels = std::size_t(a.fb.width()) * std::size_t(a.fb.height());
+  EXPECT_EQ(std::memcmp(a.fb.color_data(), b.fb.color_data(), pixels * 4), 0) << "colour";
+  EXPECT_EQ(std::memcmp(a.fb.depth_data(), b.fb.depth_data(), pixels * sizeof(float)), 0)
+      << "depth";
+  EXPECT_EQ(a.stats.primitives_assembled, b.stats.primitives_assembled);
+  EXPECT_EQ(a.stats.primitives_trivially_accepted, b.stats.primitives_trivially_accepted);
+  EXPECT_EQ(a.stats.primitives_trivially_rejected, b.stats.primitives_trivially_rejected);
+  EXPECT_EQ(a.stats.primitives_clipped, b.stats.primitives_clipped);
+  EXPECT_EQ(a.stats.clip_intersections, b.stats.clip_intersections);
+  EXPECT_EQ(a.stats.triangles_culled, b.stats.triangles_culled);
+  EXPECT_EQ(a.stats.triangles_rasterized, b.stats.triangles_rasterized);
+  EXPECT_EQ(a.stats.fragments_generated, b.stats.fragments_generated);
+  EXPECT_EQ(a.stats.fragments_passed_depth, b.stats.fragments_passed_depth);
+}
+
+TEST(Threads, EveryThreadCountDrawsTheSameBytesAndCounts) {
+  // 211 x 150: tiles of 64 that do not divide the frame, so edge tiles are partial.
+  constexpr int kWidth = 211, kHeight = 150;
+  for (std::uint32_t seed = 0; seed < 96; ++seed) {
+    SCOPED_TRACE(seed);
+    const Scene scene = random_scene(seed, kWidth, kHeight);
+    const Result serial = render(scene, 1, kWidth, kHeight);
+    ASSERT_GT(serial.stats.fragments_generated, 0u) << "the scene draws nothing";
+    for (const int threads : {2, 3, 8}) {
+      SCOPED_TRACE(threads);
+      expect_same(serial, render(scene, threads, kWidth, kHeight));
+    }
+  }
+}
+
+TEST(Threads, LargeIndexedMeshIsTheSameOnFourThreads) {
+  // More primitives than one binning chunk (16384) and vertices than one vertex batch.
+  constexpr int kWidth = 320, kHeight = 200;
+  Scene scene = random_scene(8, kWidth, kHeight);
+  scene.type = PrimitiveType::Triangles;
+  scene.state.polygon_mode_front = scene.state.polygon_mode_back = PolygonMode::Fill;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> wide(-1.2f, 1.2f), small(-0.03f, 0.03f);
+  while (scene.vertices.positions.size() < 60000) {
+    // Small triangles all over the frame, each near its first vertex.
+    const glm::vec3 c(wide(rng), wide(rng), wide(rng));
+    for (int k = 0; k < 3; ++k) {
+      scene.vertices.positions.emplace_back(c.x + small(rng), c.y + small(rng), c.z, 1.0f);
+      scene.vertices.colors.emplace_back(0.5f + 0.4f * wide(rng), 0.5f, 0.5f, 1.0f);
+      scene.vertices.normals.emplace_back(0.0f, 0.0f, 1.0f);
+    }
+  }
+  expect_same(render(scene, 1, kWidth, kHeight), render(scene, 4, kWidth, kHeight));
+}
+
+}  // namespace
+}  // namespace softgl
