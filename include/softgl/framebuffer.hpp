@@ -1,6 +1,8 @@
 #pragma once
 // The output-merging target: an RGBA8 colour buffer and a depth buffer of the same size.
 // Row 0 is the bottom row, as in GL window coordinates; PNG output flips it upright.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <optional>
@@ -75,8 +77,21 @@ class Framebuffer {
   std::vector<std::uint32_t> fragment_counts_;
 };
 
-// Packs a colour in [0, 1] to RGBA8, rounding to nearest as GL's conversion does.
-std::uint32_t pack_rgba8(const glm::vec4& rgba);
-glm::u8vec4 unpack_rgba8(std::uint32_t packed);
+// Packs a colour in [0, 1] to RGBA8. GL's conversion of a colour in [0, 1] to an 8-bit
+// unsigned normalised value rounds to nearest (GL 2.1 section 2.14.9); NaN becomes 0. Inline:
+// every fragment written goes through it.
+inline std::uint32_t pack_rgba8(const glm::vec4& rgba) {
+  std::uint32_t packed = 0;
+  for (int c = 0; c < 4; ++c) {
+    const float v = std::isnan(rgba[c]) ? 0.0f : std::clamp(rgba[c], 0.0f, 1.0f);
+    packed |= static_cast<std::uint32_t>(v * 255.0f + 0.5f) << (8 * c);
+  }
+  return packed;
+}
+
+inline glm::u8vec4 unpack_rgba8(std::uint32_t packed) {
+  return glm::u8vec4(packed & 0xFFu, (packed >> 8) & 0xFFu, (packed >> 16) & 0xFFu,
+                     (packed >> 24) & 0xFFu);
+}
 
 }  // namespace softgl

@@ -82,7 +82,11 @@ void Framebuffer::clear_color(const glm::vec4& rgba, glm::bvec4 mask,
   const PixelRect r = clamp_rect(scissor, width_, height_);
   for (int y = r.y0; y < r.y1; ++y) {
     std::uint32_t* row = color_ + index(0, y);
-    for (int x = r.x0; x < r.x1; ++x) row[x] = (row[x] & keep) | (value & ~keep);
+    if (keep == 0) {
+      std::fill(row + r.x0, row + r.x1, value);  // every channel written: a plain fill
+    } else {
+      for (int x = r.x0; x < r.x1; ++x) row[x] = (row[x] & keep) | (value & ~keep);
+    }
   }
 }
 
@@ -96,23 +100,6 @@ void Framebuffer::clear_depth(float depth, const std::optional<PixelRect>& sciss
 
 glm::u8vec4 Framebuffer::rgba(int x, int y) const {
   return unpack_rgba8(pixel(x, y));
-}
-
-std::uint32_t pack_rgba8(const glm::vec4& rgba) {
-  std::uint32_t packed = 0;
-  for (int c = 0; c < 4; ++c) {
-    // GL's conversion of a colour in [0, 1] to an 8-bit unsigned normalised value rounds to
-    // nearest (GL 2.1 section 2.14.9); NaN becomes 0.
-    const float v = std::isnan(rgba[c]) ? 0.0f : std::clamp(rgba[c], 0.0f, 1.0f);
-    const auto byte = static_cast<std::uint32_t>(v * 255.0f + 0.5f);
-    packed |= byte << (8 * c);
-  }
-  return packed;
-}
-
-glm::u8vec4 unpack_rgba8(std::uint32_t packed) {
-  return glm::u8vec4(packed & 0xFFu, (packed >> 8) & 0xFFu, (packed >> 16) & 0xFFu,
-                     (packed >> 24) & 0xFFu);
 }
 
 }  // namespace softgl

@@ -75,9 +75,16 @@ inline void write_color(DrawContext& ctx, std::size_t index, glm::vec4 color) {
 // fixed-point depth buffer stores them (llvmpipe's): depths closer than one step compare
 // equal, which is what makes GL_LESS reject a coplanar second pass.
 inline bool depth_passes(DrawContext& ctx, std::size_t index, float z) {
+  if (!ctx.state.depth_test) {  // no test, no write (depth::depth_stage): nothing to quantise
+    ++ctx.stats.fragments_passed_depth;
+    return true;
+  }
   z = std::fmin(1.0f, std::fmax(0.0f, z));
-  z = static_cast<float>(std::nearbyint(static_cast<double>(z) * ctx.depth_steps) /
-                         ctx.depth_steps);
+  // Round to the nearest step, ties to even, as nearbyint would, without the library call:
+  // for 0 <= v < 2^52, (v + 2^52) - 2^52 is v rounded to an integer in double arithmetic.
+  constexpr double kRound = 4503599627370496.0;  // 2^52
+  const double steps = (static_cast<double>(z) * ctx.depth_steps + kRound) - kRound;
+  z = static_cast<float>(steps / ctx.depth_steps);
   if (!depth::depth_stage(ctx.state, z, ctx.target.depth_data()[index])) return false;
   ++ctx.stats.fragments_passed_depth;
   return true;
