@@ -2,6 +2,7 @@
 add_subdirectory(core)       # shared value types: vertices, varyings, fixed point
 add_subdirectory(textbook)   # the course's algorithms exactly as taught (clipping, lines, fill)
 add_subdirectory(shade)      # lighting equation, fragment shading
+add_subdirectory(texture)    # texture sampling, filters, level of detail, environments
 add_subdirectory(vertex)     # transforms, normal matrix, per-vertex lighting
 add_subdirectory(assembly)   # primitive assembly, provoking vertex
 add_subdirectory(clip)       # outcodes, homogeneous clipping

@@ -13,7 +13,8 @@ target_compile_definitions(softgl_test_support INTERFACE
 file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/test-output")
 
 # Test folders mirror src/ (plus apps/ for the command line).
-foreach(dir core textbook shade vertex assembly clip cull output depth raster pipeline scene render picture apps gl)
+foreach(dir core textbook shade texture vertex assembly clip cull output depth raster pipeline scene render picture
+    apps gl)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

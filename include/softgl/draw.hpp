@@ -11,6 +11,7 @@
 
 #include "softgl/lighting.hpp"
 #include "softgl/rect.hpp"
+#include "softgl/texture.hpp"
 
 namespace softgl {
 
@@ -171,6 +172,11 @@ struct DrawState {
   glm::vec4 blend_color{0.0f};  // glBlendColor, clamped to [0, 1]
 
   FogState fog{};
+
+  // Texturing (GL 2.1 sections 3.8, 3.13): applied to the shaded colour before fog; texture
+  // coordinates are transformed by texture_matrix at the vertices (section 2.11.2).
+  TextureState texture{};
+  glm::mat4 texture_matrix{1.0f};
 
   // glPolygonOffset with GL_POLYGON_OFFSET_FILL (GL 2.1 section 3.5.5): filled triangles'
   // depth moves by factor * max|dz/dx|, |dz/dy| + units * r, r the smallest resolvable

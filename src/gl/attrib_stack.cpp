@@ -54,6 +54,10 @@ ServerAttribs save_server_attribs(Context& c, GLbitfield mask) {
   s.fog_index = c.fog_index;
   s.fog_color = c.fog_color;
   s.draw_buffer = c.draw_buffer;
+  s.tex_env_mode = c.tex_env_mode;
+  s.tex_env_color = c.tex_env_color;
+  s.texture_binding_1d = c.texture_binding_1d;
+  s.texture_binding_2d = c.texture_binding_2d;
   s.read_buffer = c.read_buffer;
   s.depth_func = c.depth_func;
   s.cull_mode = c.cull_mode;
@@ -107,6 +111,14 @@ void restore_server_attribs(Context& c, const ServerAttribs& s) {
     c.fog_color = s.fog_color;
   }
   if (has(GL_COLOR_BUFFER_BIT)) c.draw_buffer = s.draw_buffer;
+  if (has(GL_TEXTURE_BIT)) {
+    c.tex_env_mode = s.tex_env_mode;
+    c.tex_env_color = s.tex_env_color;
+    // A binding is restored only while its texture still exists (deleted ones revert to 0).
+    const auto alive = [&](GLuint name) { return name == 0 || c.textures.count(name) != 0; };
+    c.texture_binding_1d = alive(s.texture_binding_1d) ? s.texture_binding_1d : 0;
+    c.texture_binding_2d = alive(s.texture_binding_2d) ? s.texture_binding_2d : 0;
+  }
   if (has(GL_PIXEL_MODE_BIT)) c.read_buffer = s.read_buffer;
   if (has(GL_CURRENT_BIT)) {
     c.current_color = s.current_color;

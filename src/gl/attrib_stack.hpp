@@ -19,7 +19,9 @@ struct ServerAttribs {
   std::array<bool, kMaxLights> light_enabled;
   std::array<bool, kMaxClipPlanes> clip_plane_enabled;
   std::array<glm::vec4, kMaxClipPlanes> clip_planes;
-  GLenum fog_mode, fog_coord_src, draw_buffer, read_buffer;
+  GLenum fog_mode, fog_coord_src, draw_buffer, read_buffer, tex_env_mode;
+  GLuint texture_binding_1d, texture_binding_2d;
+  glm::vec4 tex_env_color;
   GLfloat fog_density, fog_start, fog_end, fog_index;
   glm::vec4 fog_color;
   GLenum depth_func, cull_mode, front_face, shade_model, blend_src, blend_dst, alpha_func,

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gl/matrices.hpp"
+#include "gl/textures.hpp"
 #include "softgl/draw.hpp"
 #include "softgl/framebuffer.hpp"
 
@@ -186,6 +187,17 @@ class Context {
   std::set<GLuint> generated_buffers;      // names glGenBuffers handed out
   // The data of client array `a` (a pointer or an offset into its buffer), or null.
   const std::byte* array_data(const ClientArray& a, std::size_t& available) const;
+
+  // Texture objects (textures.cpp, entry/texture_api.cpp). Object 0 of each target is the
+  // default texture, which always exists.
+  std::map<GLuint, TextureObject> textures;
+  std::set<GLuint> generated_textures;  // names glGenTextures handed out, not yet bound
+  TextureObject default_texture_1d, default_texture_2d;
+  GLuint texture_binding_1d = 0, texture_binding_2d = 0;
+  GLenum tex_env_mode = GL_MODULATE;
+  glm::vec4 tex_env_color{0.0f};
+  // The object bound to GL_TEXTURE_1D or GL_TEXTURE_2D, or null for another target.
+  TextureObject* bound_texture(GLenum target);
 
   // Display lists (lists.cpp)
   std::map<GLuint, DisplayList> lists;

@@ -4,6 +4,8 @@
 // positions or texture coordinates, which keep their integer values.
 #include <GL/gl.h>
 
+#include <algorithm>
+
 #include <cstdint>
 
 namespace softgl::gl {
@@ -34,6 +36,12 @@ inline float normalized(GLdouble c) {
 }
 
 // Reads component `i` of an array of GL `type`; `normalize` applies table 2.9.
+// Colours returned as integers map [-1, 1] to the whole GLint range (section 6.1.2),
+// truncated as Mesa does (the spec leaves the rounding open).
+inline GLint color_to_int(float v) {
+  return static_cast<GLint>(std::clamp(static_cast<double>(v), -1.0, 1.0) * 2147483647.0);
+}
+
 float read_component(const void* base, GLenum type, int i, bool normalize);
 // sizeof one component of `type`, 0 for a type this layer does not read.
 int component_size(GLenum type);

@@ -231,6 +231,12 @@ bool get_state(const Context& c, GLenum pname, StateValue& out) {
       return b.ints({d(c.draw_buffer)});
     case GL_READ_BUFFER:
       return b.ints({d(c.read_buffer)});
+    case GL_TEXTURE_BINDING_1D:
+      return b.ints({d(c.texture_binding_1d)});
+    case GL_TEXTURE_BINDING_2D:
+      return b.ints({d(c.texture_binding_2d)});
+    case GL_MAX_TEXTURE_SIZE:
+      return b.ints({d(kMaxTextureSize)});
     case GL_MAX_CLIP_PLANES:
       return b.ints({d(kMaxClipPlanes)});
     case GL_FOG_MODE:

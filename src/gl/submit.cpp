@@ -170,6 +170,30 @@ DrawState make_state(const Context& c, const Framebuffer& target) {
     s.clip_planes[i] = c.clip_planes[i];
     if (c.clip_plane_enabled[i]) s.clip_planes_enabled |= static_cast<std::uint8_t>(1u << i);
   }
+  // Section 3.8.15: a 2D texture that is enabled and complete; GL_TEXTURE_1D is stored, not
+  // drawn (no glTexImage1D), and an incomplete texture leaves fragments untextured.
+  if (c.texture_2d) {
+    TextureObject& t = *const_cast<Context&>(c).bound_texture(GL_TEXTURE_2D);
+    if (t.texture.complete()) s.texture.texture = &t.texture;
+  }
+  switch (c.tex_env_mode) {
+    case GL_REPLACE:
+      s.texture.env_mode = TextureEnvMode::Replace;
+      break;
+    case GL_DECAL:
+      s.texture.env_mode = TextureEnvMode::Decal;
+      break;
+    case GL_BLEND:
+      s.texture.env_mode = TextureEnvMode::Blend;
+      break;
+    case GL_ADD:
+      s.texture.env_mode = TextureEnvMode::Add;
+      break;
+    default:
+      s.texture.env_mode = TextureEnvMode::Modulate;
+  }
+  s.texture.env_color = c.tex_env_color;
+  s.texture_matrix = c.matrices.top(GL_TEXTURE);
   s.fog.enabled = c.fog;
   s.fog.mode = c.fog_mode == GL_LINEAR ? FogMode::Linear
                : c.fog_mode == GL_EXP2 ? FogMode::Exp2

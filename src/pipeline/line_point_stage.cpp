@@ -8,6 +8,7 @@
 #include "raster/line_raster.hpp"
 #include "shade/fog.hpp"
 #include "shade/fragment_shading.hpp"
+#include "texture/sampler.hpp"
 
 namespace softgl::pipeline {
 
@@ -30,6 +31,13 @@ glm::vec4 shade_unfaced(const DrawContext& ctx, const Varyings& v, const Varying
     case ShadingModel::Phong:
       color = shade::shade_phong(ctx.state, v, !back_facing);
       break;
+  }
+  // Texturing: lines and points have no 2x2 quads here, so they sample at level of detail 0
+  // (the magnification filter on the base level); docs/GL.md lists this.
+  if (const Texture2D* texture = ctx.state.texture.texture) {
+    const glm::vec2 st = glm::vec2(v.texcoord) / v.texcoord.w;
+    color = texture::apply_environment(ctx.state.texture, texture->format, color,
+                                       texture::sample(*texture, st, 0.0f));
   }
   return shade::apply_fog(ctx.state.fog, color, v.eye_position.z);
 }

@@ -10,6 +10,7 @@
 #include "raster/triangle_raster.hpp"
 #include "shade/fog.hpp"
 #include "shade/fragment_shading.hpp"
+#include "texture/sampler.hpp"
 
 namespace softgl::pipeline {
 
@@ -20,6 +21,7 @@ namespace {
 struct PixelWeights {
   float screen[3];
   float perspective[3];
+  int x = 0, y = 0;  // the pixel
 };
 
 PixelWeights weights_at(const raster::TriangleSetup& t, const raster::EdgeValues& e,
@@ -32,6 +34,17 @@ PixelWeights weights_at(const raster::TriangleSetup& t, const raster::EdgeValues
     sum += w.perspective[k];
   }
   for (int k = 0; k < 3; ++k) w.perspective[k] /= sum;
+  return w;
+}
+
+// The same weights at any pixel centre, inside the triangle or not: what a 2x2 quad's helper
+// pixels see, for the derivatives of texture coordinates.
+PixelWeights weights_at_pixel(const raster::TriangleSetup& t, int x, int y, double inv_twice_area) {
+  const std::int64_t px = raster::pixel_center_fixed(x), py = raster::pixel_center_fixed(y);
+  const raster::EdgeValues e{{t.edge[1].at(px, py), t.edge[2].at(px, py), t.edge[0].at(px, py)}};
+  PixelWeights w = weights_at(t, e, inv_twice_area);
+  w.x = x;
+  w.y = y;
   return w;
 }
 
@@ -66,7 +79,9 @@ void fill_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& sha
   const float depth_offset = ctx.state.polygon_offset_fill ? polygon_offset(ctx.state, t) : 0.0f;
   ++ctx.primitive_stats->triangles_rasterized;
   auto fragment = [&](int x, int y, const raster::EdgeValues& e) {
-    const PixelWeights w = weights_at(t, e, inv_twice_area);
+    PixelWeights w = weights_at(t, e, inv_twice_area);
+    w.x = x;
+    w.y = y;
     // z0 + b1 (z1 - z0) + b2 (z2 - z0): a triangle of constant depth gets exactly that depth
     // at every pixel, so coplanar geometry compares equal as it does in a fixed-point buffer.
     const float z0 = t.vertex[0].z;
@@ -80,14 +95,46 @@ void fill_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& sha
   }
 }
 
-// Fills with `shade(weights)`, fogged when fog is on (GL 2.1 section 3.10: after shading, with
-// the eye depth interpolated perspective-correctly like any varying).
+// The texture coordinates (s/q, t/q) at a pixel.
+glm::vec2 texcoord_at(const raster::TriangleSetup& t, const PixelWeights& w) {
+  const glm::vec4 tc = interpolate(t, w.perspective, &Varyings::texcoord);
+  return glm::vec2(tc) / tc.w;
+}
+
+// Section 3.8.8's level of detail from the derivatives of (s, t), taken as llvmpipe takes
+// them: finite differences across the 2x2 quad of pixels that holds the fragment (quads start
+// at even x and y), in x along the quad's upper row and in y down its left column.
+float level_of_detail_at(const raster::TriangleSetup& t, const PixelWeights& w,
+                         const Texture2D& texture) {
+  const double inv_twice_area = 1.0 / static_cast<double>(t.twice_area);
+  const int x0 = w.x & ~1, y0 = w.y & ~1;
+  const glm::vec2 origin = texcoord_at(t, weights_at_pixel(t, x0, y0, inv_twice_area));
+  texture::Derivatives d;
+  d.d_dx = texcoord_at(t, weights_at_pixel(t, x0 + 1, y0, inv_twice_area)) - origin;
+  d.d_dy = texcoord_at(t, weights_at_pixel(t, x0, y0 + 1, inv_twice_area)) - origin;
+  return texture::level_of_detail(texture, d);
+}
+
+// Fills with `shade(weights)`, then texturing (sections 3.8, 3.13) and fog (section 3.10: the
+// eye depth interpolated perspective-correctly like any varying), each when it is on.
 template <class Shade>
-void fill_fogged_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& shade) {
-  if (!ctx.state.fog.enabled) return fill_triangle(ctx, t, shade);
+void fill_finished_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& shade) {
+  const TextureState& tex = ctx.state.texture;
+  if (!ctx.state.fog.enabled && tex.texture == nullptr) return fill_triangle(ctx, t, shade);
+  // The level of detail matters only when minification and magnification differ.
+  const bool needs_lod =
+      tex.texture != nullptr &&
+      (tex.texture->uses_mipmaps() || tex.texture->min_filter != tex.texture->mag_filter);
   fill_triangle(ctx, t, [&](const PixelWeights& w) {
+    glm::vec4 color = shade(w);
+    if (tex.texture != nullptr) {
+      const float lambda = needs_lod ? level_of_detail_at(t, w, *tex.texture) : 0.0f;
+      const glm::vec4 texel = texture::sample(*tex.texture, texcoord_at(t, w), lambda);
+      color = texture::apply_environment(tex, tex.texture->format, color, texel);
+    }
+    if (!ctx.state.fog.enabled) return color;
     const float eye_z = interpolate(t, w.perspective, &Varyings::eye_position).z;
-    return shade::apply_fog(ctx.state.fog, shade(w), eye_z);
+    return shade::apply_fog(ctx.state.fog, color, eye_z);
   });
 }
 
@@ -96,16 +143,16 @@ void fill_shaded_triangle(DrawContext& ctx, const raster::TriangleSetup& t, bool
   const DrawState& state = ctx.state;
   switch (state.shading) {
     case ShadingModel::Flat:
-      fill_fogged_triangle(ctx, t, [&](const PixelWeights&) { return flat_color; });
+      fill_finished_triangle(ctx, t, [&](const PixelWeights&) { return flat_color; });
       return;
     case ShadingModel::Gouraud: {
       auto color = front_facing ? &Varyings::front_color : &Varyings::back_color;
-      fill_fogged_triangle(
+      fill_finished_triangle(
           ctx, t, [&](const PixelWeights& w) { return interpolate(t, w.perspective, color); });
       return;
     }
     case ShadingModel::Phong:
-      fill_fogged_triangle(ctx, t, [&](const PixelWeights& w) {
+      fill_finished_triangle(ctx, t, [&](const PixelWeights& w) {
         Varyings v;
         v.front_color = interpolate(t, w.perspective, &Varyings::front_color);
         v.eye_position = interpolate(t, w.perspective, &Varyings::eye_position);

@@ -30,7 +30,8 @@ ClipVertex process_vertex(const DrawState& state, const VertexTransforms& transf
   }
   out.varyings.eye_normal = eye_normal;
   out.varyings.texcoord =
-      stream.texcoords.empty() ? stream.current_texcoord : stream.texcoords.fetch(index);
+      state.texture_matrix *
+      (stream.texcoords.empty() ? stream.current_texcoord : stream.texcoords.fetch(index));
 
   if (!state.lighting || state.shading == ShadingModel::Phong) {
     // No lighting here: either none at all (the colour is the vertex colour) or it happens per

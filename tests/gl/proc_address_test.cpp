@@ -32,7 +32,7 @@ TEST(ProcAddress, ReturnsTheFunctionItself) {
 }
 
 TEST(ProcAddress, UnknownNamesAreNull) {
-  for (const char* name : {"glTexImage2D", "glBeginX", "", "gl", "glUseProgram", "OSMesaFoo", "zzz",
+  for (const char* name : {"glTexImage3D", "glBeginX", "", "gl", "glUseProgram", "OSMesaFoo", "zzz",
                            "OSMesaColorClamp"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);

@@ -272,12 +272,6 @@ bool material_value(Context& c, GLenum face, GLenum pname, glm::vec4& out) {
   }
 }
 
-// Colours returned as integers map [-1, 1] to the whole GLint range (section 6.1.2),
-// truncated as Mesa does (the spec leaves the rounding open).
-GLint color_to_int(float v) {
-  return static_cast<GLint>(std::clamp(static_cast<double>(v), -1.0, 1.0) * 2147483647.0);
-}
-
 }  // namespace
 
 void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {

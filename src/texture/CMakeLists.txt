@@ -1,0 +1,1 @@
+softgl_stage(texture DEPS softgl_core)

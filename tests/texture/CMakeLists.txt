@@ -1,0 +1,1 @@
+softgl_test(texture DEPS softgl_texture)
