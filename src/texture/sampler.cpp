@@ -125,12 +125,10 @@ glm::vec4 sample_level(const Texture2D& texture, int level, TextureFilter filter
 
 glm::vec4 sample(const Texture2D& texture, glm::vec2 st, float lambda) {
   const int b = texture.base_level;
-  // Section 3.8.9: with a linear magnification filter and a NEAREST_MIPMAP_* minification
-  // filter the switch-over point c is 1/2, otherwise 0.
-  const bool half = texture.mag_filter == TextureFilter::Linear &&
-                    (texture.min_filter == TextureFilter::NearestMipmapNearest ||
-                     texture.min_filter == TextureFilter::NearestMipmapLinear);
-  const float c = half ? 0.5f : 0.0f;
+  // Section 3.8.9 (GL 2.1) puts the switch-over point c at 1/2 for a linear magnification
+  // filter with a NEAREST_MIPMAP_* minification filter; GL 3.1 and later allow c = 0 always,
+  // which is what llvmpipe does, and so does softgl (docs/GL.md "Textures").
+  const float c = 0.0f;
   if (lambda <= c) return sample_level(texture, b, texture.mag_filter, st);
   switch (texture.min_filter) {
     case TextureFilter::Nearest:

@@ -75,7 +75,7 @@ const Program kPrograms[] = {
     {"polygon_mode", 0.997, 30.0},   {"quad_split", 0.997, 35.0},
     {"gears", 0.997, 30.0},          {"fog", 0.997, 30.0},
     {"clip_planes", 0.997, 30.0},    {"blend_buffers", 0.997, 35.0},
-    {"texture_filters", 0.91, 28.0},  // a gap: docs/GL.md
+    {"texture_filters", 0.925, 30.0},  // a gap: docs/GL.md
     {"texture_env", 0.997, 35.0},
 };
 

@@ -81,11 +81,13 @@ TEST(Sampler, MipmapLevelsAreChosenAsEquations327To329Say) {
   EXPECT_NEAR(sample(t, {0.5f, 0.5f}, 9.0f).b, 40.0f / 255, 1e-6f);  // q = 4
   t.min_filter = TextureFilter::NearestMipmapLinear;
   EXPECT_NEAR(sample(t, {0.5f, 0.5f}, 1.25f).b, (0.75f * 10 + 0.25f * 20) / 255, 1e-6f);
-  // With a linear magnification filter and a NEAREST_MIPMAP minification the switch-over is
-  // at lambda = 1/2 (section 3.8.9): 0.4 still magnifies (bilinear on level 0).
+  // The switch-over point is c = 0 for every filter pair (as llvmpipe and GL 3.1+; GL 2.1
+  // asked for 1/2 with LINEAR / NEAREST_MIPMAP_*): 0.4 minifies (the nearest texel of level 0),
+  // -0.1 magnifies (bilinear).
   t.mag_filter = TextureFilter::Linear;
-  const glm::vec4 bilinear = sample(t, {0.5f, 0.5f}, 0.4f);
-  expect_near(bilinear,
+  t.min_filter = TextureFilter::NearestMipmapNearest;
+  expect_near(sample(t, {0.5f, 0.5f}, 0.4f), texel(8, 8, 0));
+  expect_near(sample(t, {0.5f, 0.5f}, -0.1f),
               0.25f * (texel(7, 7, 0) + texel(8, 7, 0) + texel(7, 8, 0) + texel(8, 8, 0)));
 }
 
