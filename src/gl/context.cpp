@@ -60,7 +60,9 @@ void Context::bind(const UserBuffer& buffer) {
   }
   user_ = buffer;
   const int length = buffer.row_length > 0 ? buffer.row_length : buffer.width;
-  direct_ = format_ == GL_RGBA && buffer.y_up &&
+  // In place only when rows do not overlap: a row length shorter than the width (which Mesa
+  // accepts) is drawn into softgl's own buffer and copied, later rows over earlier ones.
+  direct_ = format_ == GL_RGBA && buffer.y_up && length >= buffer.width &&
             reinterpret_cast<std::uintptr_t>(buffer.pixels) % alignof(std::uint32_t) == 0;
   if (direct_) {
     framebuffer_ = std::make_unique<Framebuffer>(

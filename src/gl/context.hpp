@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <new>
 #include <optional>
 #include <set>
 #include <vector>
@@ -234,12 +235,18 @@ enum CallFlags : unsigned {
   kInsideBeginEnd = 2,  // allowed between glBegin and glEnd
 };
 
+// A command that cannot allocate what it needs has no effect beyond GL_OUT_OF_MEMORY
+// (section 2.5); nothing escapes a C entry point.
 inline void execute(Context& c, unsigned flags, const Command& command) {
   if (!(flags & kInsideBeginEnd) && c.in_begin_end) {
     c.error(GL_INVALID_OPERATION);
     return;
   }
-  command(c);
+  try {
+    command(c);
+  } catch (const std::bad_alloc&) {
+    c.error(GL_OUT_OF_MEMORY);
+  }
 }
 
 template <unsigned Flags, class F>
@@ -264,7 +271,12 @@ R query(R fallback, F&& f) {
     c->error(GL_INVALID_OPERATION);
     return fallback;
   }
-  return f(*c);
+  try {
+    return f(*c);
+  } catch (const std::bad_alloc&) {
+    c->error(GL_OUT_OF_MEMORY);
+    return fallback;
+  }
 }
 
 }  // namespace softgl::gl

@@ -36,6 +36,15 @@ inline float normalized(GLdouble c) {
 }
 
 // Reads component `i` of an array of GL `type`; `normalize` applies table 2.9.
+// An enum passed through a float parameter (glFogf(GL_FOG_MODE, ...), glTexParameterf): the
+// float converted only when it is an integer in GLenum's range, else 0, which is no enum any
+// of these commands accepts (a direct conversion of -1.0f or 1e30f would be undefined).
+inline GLenum enum_from_float(float v) {
+  if (!(v >= 0.0f && v < 4294967296.0f) || v != static_cast<float>(static_cast<std::uint32_t>(v)))
+    return 0;
+  return static_cast<GLenum>(v);
+}
+
 // Colours returned as integers map [-1, 1] to the whole GLint range (section 6.1.2),
 // truncated as Mesa does (the spec leaves the rounding open).
 inline GLint color_to_int(float v) {

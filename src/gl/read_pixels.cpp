@@ -133,18 +133,18 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   const bool swap = c.pack_swap_bytes && size > 1;
   const Framebuffer& fb = c.framebuffer();
   for (int j = 0; j < height; ++j) {
-    const int py = y + j;
+    const std::int64_t py = static_cast<std::int64_t>(y) + j;  // no overflow near INT_MAX
     if (py < 0 || py >= fb.height()) continue;  // outside the window: undefined, left alone
     for (int i = 0; i < width; ++i) {
-      const int px = x + i;
+      const std::int64_t px = static_cast<std::int64_t>(x) + i;
       if (px < 0 || px >= fb.width()) continue;
       std::uint8_t* dst =
           base + static_cast<std::size_t>(j) * stride + static_cast<std::size_t>(i) * group;
       if (format == GL_DEPTH_COMPONENT) {
-        store(dst, type, fb.depth(px, py), swap);
+        store(dst, type, fb.depth(static_cast<int>(px), static_cast<int>(py)), swap);
         continue;
       }
-      const glm::u8vec4 p = fb.rgba(px, py);
+      const glm::u8vec4 p = fb.rgba(static_cast<int>(px), static_cast<int>(py));
       for (int k = 0; k < n; ++k) {
         // Section 4.3.2: luminance is R + G + B, clamped.
         const double v = comps[k] < 0 ? (p.r + p.g + p.b) / 255.0 : p[comps[k]] / 255.0;

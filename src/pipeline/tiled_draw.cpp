@@ -87,10 +87,14 @@ TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid,
     }
     const float margin =
         std::max(ctx.state.line_width, ctx.state.point_size) * 0.5f + 2.0f;  // + rounding
-    box.x0 = std::max(a.x0, static_cast<int>(std::floor(x0 - margin)));
-    box.y0 = std::max(a.y0, static_cast<int>(std::floor(y0 - margin)));
-    box.x1 = std::min(a.x1, static_cast<int>(std::ceil(x1 + margin)) + 1);
-    box.y1 = std::min(a.y1, static_cast<int>(std::ceil(y1 + margin)) + 1);
+    // Clamped in float first: a point of size 1e30 must not overflow the conversion.
+    const auto to_int = [](float v, int lo, int hi) {
+      return static_cast<int>(std::clamp(v, static_cast<float>(lo), static_cast<float>(hi)));
+    };
+    box.x0 = to_int(std::floor(x0 - margin), a.x0, a.x1);
+    box.y0 = to_int(std::floor(y0 - margin), a.y0, a.y1);
+    box.x1 = to_int(std::ceil(x1 + margin) + 1.0f, a.x0, a.x1);
+    box.y1 = to_int(std::ceil(y1 + margin) + 1.0f, a.y0, a.y1);
     if (box.x0 >= box.x1 || box.y0 >= box.y1) return {};  // off the target: writes nothing
   }
   return {(box.x0 - a.x0) / kTileSize,

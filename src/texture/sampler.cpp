@@ -33,6 +33,14 @@ glm::vec4 to_float(const glm::u8vec4& t) {
   return glm::vec4(t) / 255.0f;
 }
 
+// floor(v) as an int, defined for every float: NaN gives 0 and the rest is clamped to
+// +-2^30, far beyond any texel index (a texture coordinate of 1e30 or a q of 0 must not make
+// the conversion undefined).
+int floor_to_int(float v) {
+  if (!(v == v)) return 0;
+  return static_cast<int>(std::clamp(std::floor(v), -1073741824.0f, 1073741824.0f));
+}
+
 int repeat(int i, int size) {
   const int m = i % size;
   return m < 0 ? m + size : m;
@@ -48,17 +56,17 @@ int mirror(int i, int size) {
 // i = floor(u), u = s * size, wrapped).
 int nearest_index(float s, int size, TextureWrap wrap) {
   const float fsize = static_cast<float>(size);
-  if (wrap == TextureWrap::Repeat) return repeat(static_cast<int>(std::floor(s * fsize)), size);
+  if (wrap == TextureWrap::Repeat) return repeat(floor_to_int(s * fsize), size);
   if (wrap == TextureWrap::MirroredRepeat) {
-    return mirror(static_cast<int>(std::floor(s * fsize)), size);
+    return mirror(floor_to_int(s * fsize), size);
   }
   if (wrap == TextureWrap::ClampToBorder) {  // -1 and size are the border
     const float u = std::clamp(s, -0.5f / fsize, 1.0f + 0.5f / fsize) * fsize;
-    return std::clamp(static_cast<int>(std::floor(u)), -1, size);
+    return std::clamp(floor_to_int(u), -1, size);
   }
   // GL_CLAMP and GL_CLAMP_TO_EDGE agree for nearest: s in [0, 1], the texel at s = 1 is the last.
   const float u = std::clamp(s, 0.0f, 1.0f) * static_cast<float>(size);
-  return std::clamp(static_cast<int>(std::floor(u)), 0, size - 1);
+  return std::clamp(floor_to_int(u), 0, size - 1);
 }
 
 // A texel, or the border colour for an index outside the image (GL_CLAMP's linear filter).
@@ -84,7 +92,8 @@ LinearTaps linear_taps(float s, int size, TextureWrap wrap) {
   }
   const float u = s * static_cast<float>(size) - 0.5f;
   const float floor_u = std::floor(u);
-  LinearTaps taps{static_cast<int>(floor_u), static_cast<int>(floor_u) + 1, u - floor_u};
+  const float alpha = u - floor_u;
+  LinearTaps taps{floor_to_int(u), floor_to_int(u) + 1, alpha == alpha ? alpha : 0.0f};
   if (wrap == TextureWrap::Repeat) {
     taps.i0 = repeat(taps.i0, size);
     taps.i1 = repeat(taps.i1, size);
@@ -124,6 +133,7 @@ glm::vec4 sample_level(const Texture2D& texture, int level, TextureFilter filter
 }
 
 glm::vec4 sample(const Texture2D& texture, glm::vec2 st, float lambda) {
+  if (!(lambda == lambda)) lambda = 0.0f;  // NaN (a NaN GL_TEXTURE_MIN_LOD, say): level b
   const int b = texture.base_level;
   // Section 3.8.9 (GL 2.1) puts the switch-over point c at 1/2 for a linear magnification
   // filter with a NEAREST_MIPMAP_* minification filter; GL 3.1 and later allow c = 0 always,
@@ -140,7 +150,7 @@ glm::vec4 sample(const Texture2D& texture, glm::vec2 st, float lambda) {
   // q: the last level of the chain (section 3.8.10), b + log2 of the larger side at most.
   const TextureImage& base = texture.levels[static_cast<std::size_t>(b)];
   const int chain = static_cast<int>(std::floor(std::log2(std::max(base.width, base.height))));
-  const int q = std::min(texture.max_level, b + chain);
+  const int q = std::max(b, std::min(texture.max_level, b + chain));
   const float room = static_cast<float>(q - b);
   const TextureFilter filter = (texture.min_filter == TextureFilter::NearestMipmapNearest ||
                                 texture.min_filter == TextureFilter::NearestMipmapLinear)

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -233,3 +234,90 @@ TEST(OsMesaApi, CompileAndExecuteRunsWhileRecording) {
 }
 
 }  // namespace
+
+// What the GL call-sequence fuzzer found (fuzz/fuzz_gl.cpp), each now an answer instead of a
+// crash, an abort or undefined behaviour.
+namespace fuzz_findings {
+
+TEST(OsMesaApi, RowLengthShorterThanTheWidthDrawsOverlappingRows) {
+  // Mesa accepts it; softgl draws into its own buffer and copies row by row, later rows over
+  // earlier ones, instead of ending the program.
+  Scoped c(OSMESA_RGBA);
+  OSMesaPixelStore(OSMESA_ROW_LENGTH, kSize / 2);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
+  // Rows start kSize/2 pixels apart and are kSize long: the last one ends at pixel
+  // (kSize - 1) * kSize / 2 + kSize - 1; everything up to there is green, nothing after.
+  const int end = (kSize - 1) * kSize / 2 + kSize;
+  EXPECT_EQ(c.pixels[1], 255);
+  EXPECT_EQ(c.pixels[4 * (end - 1) + 1], 255);
+  EXPECT_EQ(c.pixels[4 * end + 1], 0);
+}
+
+TEST(OsMesaApi, AllocationsTooLargeAreOutOfMemoryErrors) {
+  Scoped c(OSMESA_RGBA);
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(1) << 50, nullptr, GL_STATIC_DRAW);
+  EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
+  glBufferData(GL_ARRAY_BUFFER, 0, &buffer, GL_STATIC_DRAW);  // size 0 with data: fine
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST(OsMesaApi, HugeListRangesAndOddListNamesAreCheap) {
+  Scoped c(OSMESA_RGBA);
+  const GLuint list = glGenLists(3);
+  glDeleteLists(1, 2147483647);  // two billion names: only the existing lists are visited
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(glIsList(list), GL_FALSE);
+  const GLfloat names[3] = {1e30f, -1e30f, std::numeric_limits<float>::quiet_NaN()};
+  glCallLists(3, GL_FLOAT, names);  // names no list: nothing happens
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST(OsMesaApi, EnumsPassedAsOddFloatsAreInvalidEnums) {
+  Scoped c(OSMESA_RGBA);
+  for (const float v : {-1.0f, 1e30f, 9728.5f, std::numeric_limits<float>::quiet_NaN()}) {
+    glFogf(GL_FOG_MODE, v);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM)) << v;
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, v);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM)) << v;
+    glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, v);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM)) << v;
+  }
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, std::numeric_limits<float>::quiet_NaN());
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+}
+
+TEST(OsMesaApi, ReadPixelsNearTheEndOfTheIntRangeReadsNothing) {
+  Scoped c(OSMESA_RGBA);
+  GLubyte px[16] = {7};
+  glReadPixels(2147483646, 2147483646, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(px[0], 7);  // outside the window: left alone
+}
+
+TEST(OsMesaApi, HugePointsAndTexturedNaNsDrawWithoutUndefinedBehaviour) {
+  Scoped c(OSMESA_RGBA);
+  glPointSize(1e30f);
+  glBegin(GL_POINTS);
+  glVertex2f(0.0f, 0.0f);
+  glEnd();
+  static const GLubyte texel[4] = {255, 0, 0, 255};
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  glEnable(GL_TEXTURE_2D);
+  glBegin(GL_TRIANGLES);
+  glTexCoord4f(1e30f, std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f);  // q = 0
+  glVertex2f(-1.0f, -1.0f);
+  glVertex2f(1.0f, -1.0f);
+  glVertex2f(0.0f, 1.0f);
+  glEnd();
+  glFinish();
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace fuzz_findings

@@ -87,7 +87,8 @@ void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const GLvoid* data,
     if (b == nullptr) return;
     if (b->mapped) return c.error(GL_INVALID_OPERATION);
     b->data.assign(static_cast<std::size_t>(size), std::byte{0});
-    if (data != nullptr) std::memcpy(b->data.data(), data, static_cast<std::size_t>(size));
+    if (data != nullptr && size > 0)
+      std::memcpy(b->data.data(), data, static_cast<std::size_t>(size));
     b->usage = usage;
   });
 }

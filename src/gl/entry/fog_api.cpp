@@ -15,7 +15,7 @@ namespace {
 void set_fog(Context& c, GLenum pname, const glm::vec4& v) {
   switch (pname) {
     case GL_FOG_MODE: {
-      const auto mode = static_cast<GLenum>(v[0]);
+      const GLenum mode = enum_from_float(v[0]);
       if (mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2) return c.error(GL_INVALID_ENUM);
       c.fog_mode = mode;
       return;
@@ -37,7 +37,7 @@ void set_fog(Context& c, GLenum pname, const glm::vec4& v) {
       c.fog_color = glm::clamp(v, 0.0f, 1.0f);
       return;
     case GL_FOG_COORD_SRC: {
-      const auto source = static_cast<GLenum>(v[0]);
+      const GLenum source = enum_from_float(v[0]);
       if (source != GL_FRAGMENT_DEPTH && source != GL_FOG_COORD) return c.error(GL_INVALID_ENUM);
       c.fog_coord_src = source;
       return;

@@ -59,6 +59,13 @@ bool list_offset(const void* lists, GLenum type, GLsizei i, GLuint& out) {
     case GL_FLOAT: {
       GLfloat f;
       std::memcpy(&f, b + 4 * k, 4);
+      // A float that is not an integer GLint names no list (converting it would be undefined
+      // behaviour); list 0 never exists, but the list base is added, so use the offset that
+      // wraps to a name past every list a program can make.
+      if (!(f >= -2147483648.0f && f < 2147483648.0f)) {
+        out = 0x80000000u;
+        return true;
+      }
       out = static_cast<GLuint>(static_cast<GLint>(f));
       return true;
     }
@@ -142,7 +149,10 @@ void GLAPIENTRY glListBase(GLuint base) {
 void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
   call<kNotCompiled>([=](Context& c) {
     if (range < 0) return c.error(GL_INVALID_VALUE);
-    for (GLsizei i = 0; i < range; ++i) c.lists.erase(list + static_cast<GLuint>(i));
+    // Only the lists that exist are visited: a range of two billion names costs nothing.
+    const std::uint64_t end = static_cast<std::uint64_t>(list) + static_cast<std::uint64_t>(range);
+    c.lists.erase(c.lists.lower_bound(list),
+                  end > UINT32_MAX ? c.lists.end() : c.lists.lower_bound(static_cast<GLuint>(end)));
   });
 }
 

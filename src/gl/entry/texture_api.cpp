@@ -90,7 +90,7 @@ std::optional<TextureWrap> wrap_of(GLenum w) {
 void set_parameter(Context& c, GLenum target, GLenum pname, const glm::vec4& v) {
   TextureObject* t = c.bound_texture(target);
   if (t == nullptr) return c.error(GL_INVALID_ENUM);
-  const auto e = static_cast<GLenum>(v[0]);
+  const GLenum e = enum_from_float(v[0]);
   switch (pname) {
     case GL_TEXTURE_MIN_FILTER:
     case GL_TEXTURE_MAG_FILTER: {
@@ -125,7 +125,7 @@ void set_parameter(Context& c, GLenum target, GLenum pname, const glm::vec4& v) 
       return;
     case GL_TEXTURE_BASE_LEVEL:
     case GL_TEXTURE_MAX_LEVEL:
-      if (v[0] < 0.0f) return c.error(GL_INVALID_VALUE);
+      if (!(v[0] >= 0.0f)) return c.error(GL_INVALID_VALUE);  // negative or NaN
       (pname == GL_TEXTURE_BASE_LEVEL ? t->texture.base_level : t->texture.max_level) =
           static_cast<int>(std::min(v[0], 1000.0f));
       return;
@@ -179,13 +179,13 @@ void set_environment(Context& c, GLenum target, GLenum pname, const glm::vec4& v
     return;
   }
   if (pname != GL_TEXTURE_ENV_MODE) return c.error(GL_INVALID_ENUM);
-  switch (static_cast<GLenum>(v[0])) {
+  switch (enum_from_float(v[0])) {
     case GL_MODULATE:
     case GL_REPLACE:
     case GL_DECAL:
     case GL_BLEND:
     case GL_ADD:
-      c.tex_env_mode = static_cast<GLenum>(v[0]);
+      c.tex_env_mode = enum_from_float(v[0]);
       return;
     default:
       return c.error(GL_INVALID_ENUM);  // GL_COMBINE is not offered (docs/GL.md)
