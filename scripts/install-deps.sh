@@ -10,7 +10,7 @@ packages=(
   # fuzzing (make fuzz): clang and its libFuzzer runtime
   clang libclang-rt-14-dev
   # libraries (see README "Libraries")
-  libglm-dev libassimp-dev libspng-dev libcli11-dev libtbb-dev libhwy-dev
+  libglm-dev libassimp-dev libspng-dev libjpeg-dev libcli11-dev libtbb-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # fonts and text for labelled pictures
   libfreetype-dev fonts-dejavu-core

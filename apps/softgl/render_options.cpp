@@ -40,6 +40,8 @@ void add_scene_options(CLI::App& cmd, SceneArguments& args, const std::string& s
   cmd.add_option("--ambient", args.ambient,
                  "Ambient light R,G,B in [0,1] over the whole scene (GL_LIGHT_MODEL_AMBIENT, the "
                  "text's Ia); default: none");
+  cmd.add_flag("--no-textures", args.no_textures,
+               "Draw the materials' colours without their textures");
   cmd.add_option("--threads", args.threads,
                  "Threads to render with, 1..256 (the picture is the same for any count); "
                  "default: the machine's hardware threads")
@@ -80,6 +82,7 @@ PreparedScene prepare_scene(const SceneArguments& args) {
   if (!args.attenuation.empty()) options.attenuation = parse_attenuation(args.attenuation);
   options.term = parse_term(args.term);
   options.threads = args.threads;
+  options.textures = !args.no_textures;
   if (!args.ambient.empty())
     options.ambient_light = glm::vec3(parse_color(args.ambient, "--ambient"));
   ImportOptions import;

@@ -26,6 +26,7 @@ struct SceneArguments {
   float crease_angle = 180.0f;
   std::string term = "all";
   int threads = hardware_thread_count();
+  bool no_textures = false;
   std::string ambient;  // empty: no global ambient light
 };
 

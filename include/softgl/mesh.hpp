@@ -3,10 +3,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <glm/glm.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "softgl/lighting.hpp"
+#include "softgl/texture.hpp"
 
 namespace softgl {
 
@@ -26,8 +28,12 @@ struct Bounds {
 struct Mesh {
   std::string name;
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;      // one per position, unit length
-  std::vector<glm::vec4> colors;       // empty, or one per position
+  std::vector<glm::vec3> normals;    // one per position, unit length
+  std::vector<glm::vec4> colors;     // empty, or one per position
+  std::vector<glm::vec2> texcoords;  // empty, or one per position (t = 0 at the image's bottom)
+  // The diffuse (base colour) texture of the mesh's material, decoded, with its mipmaps; null
+  // when the material has none or it could not be read (Model::warnings says why).
+  std::shared_ptr<const Texture2D> texture;
   std::vector<std::uint32_t> indices;  // three per triangle
   Material material{};
   std::string material_name;

@@ -45,7 +45,8 @@ struct RenderOptions {
   // kc, kl, kq for every positional light of the render (the lights above, the scene's or the
   // defaults); directional lights are never attenuated (GL 2.1 section 2.14.1).
   std::optional<glm::vec3> attenuation;
-  int threads = 1;  // DrawExecution::threads: the picture is the same for every count
+  int threads = 1;       // DrawExecution::threads: the picture is the same for every count
+  bool textures = true;  // draw the meshes' textures (false: their materials' colours alone)
 };
 
 // The camera a render uses: options, then the scene's, then one framing the model's bounds.

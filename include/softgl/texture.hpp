@@ -62,6 +62,11 @@ struct Texture2D {
   bool complete() const;
 };
 
+// Rebuilds levels base+1 ... 1x1 from the base level by 2x2 box filtering, rounded
+// (GL_GENERATE_MIPMAP, GL 2.1 section 3.8.8: levels "derived from the base level"; the model
+// importer builds a model's textures' mipmaps the same way).
+void generate_mipmaps(Texture2D& texture);
+
 // What one draw samples: a complete texture, or none (texturing off or incomplete: the
 // fragment keeps its colour, section 3.8.15).
 struct TextureState {

@@ -42,8 +42,4 @@ std::vector<glm::u8vec4> unpack_texture_image(const Context& c, int width, int h
                                               GLenum format, GLenum type, const void* pixels,
                                               TextureFormat base);
 
-// Rebuilds levels base+1 ... 1x1 from the base level by 2x2 box filtering (GL_GENERATE_MIPMAP,
-// section 3.8.8: "derived from the base level").
-void generate_mipmaps(Texture2D& texture);
-
 }  // namespace softgl::gl

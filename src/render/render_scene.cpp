@@ -99,6 +99,12 @@ Framebuffer render_scene(const Scene& scene, const RenderOptions& options, DrawS
     if (!mesh.colors.empty()) {
       call.vertices.colors = {&mesh.colors[0].x, 4, sizeof(glm::vec4), mesh.colors.size()};
     }
+    // The material's texture, as GL_MODULATE applies it to the lit colour (GL 2.1 table 3.22).
+    state.texture = TextureState{};
+    if (mesh.texture && mesh.texcoords.size() == mesh.positions.size() && options.textures) {
+      state.texture.texture = mesh.texture.get();
+      call.vertices.texcoords = {&mesh.texcoords[0].x, 2, sizeof(glm::vec2), mesh.texcoords.size()};
+    }
     call.vertices.indices = mesh.indices;
     DrawStats s;
     draw(call, target, &s, DrawExecution{options.threads});

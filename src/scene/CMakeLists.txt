@@ -1,4 +1,5 @@
-softgl_stage(scene DEPS softgl_core assimp::assimp)
+find_package(JPEG REQUIRED)
+softgl_stage(scene DEPS softgl_core softgl_texture assimp::assimp PkgConfig::SPNG JPEG::JPEG)
 
 # The built-in scene's teapot is Newell's Bezier patch data, embedded in the binary so that
 # `softgl render` with no model needs no outside file.

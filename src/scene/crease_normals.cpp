@@ -89,6 +89,7 @@ void compute_creased_normals(Mesh& mesh, float crease_angle_degrees) {
       mesh.positions.push_back(mesh.positions[v]);
       mesh.normals.push_back(normal);
       if (!mesh.colors.empty()) mesh.colors.push_back(mesh.colors[v]);
+      if (!mesh.texcoords.empty()) mesh.texcoords.push_back(mesh.texcoords[v]);
       split_of[v].push_back(target);
     }
     mesh.indices[corner] = target;

@@ -41,12 +41,14 @@ CleanupResult drop_non_finite_triangles(Mesh& mesh) {
     mesh.positions[next] = mesh.positions[v];
     if (v < mesh.normals.size()) mesh.normals[next] = mesh.normals[v];
     if (v < mesh.colors.size()) mesh.colors[next] = mesh.colors[v];
+    if (v < mesh.texcoords.size()) mesh.texcoords[next] = mesh.texcoords[v];
     ++next;
   }
   result.vertices_dropped = mesh.positions.size() - next;
   mesh.positions.resize(next);
   if (!mesh.normals.empty()) mesh.normals.resize(next);
   if (!mesh.colors.empty()) mesh.colors.resize(next);
+  if (!mesh.texcoords.empty()) mesh.texcoords.resize(next);
   for (std::uint32_t& index : kept_indices) index = new_index[index];
   mesh.indices = std::move(kept_indices);
   return result;

@@ -15,6 +15,7 @@
 #include "scene/material_import.hpp"
 #include "scene/mesh_cleanup.hpp"
 #include "scene/normals.hpp"
+#include "scene/texture_import.hpp"
 #include "softgl/error.hpp"
 #include "softgl/mesh.hpp"
 
@@ -99,7 +100,8 @@ std::string count_of(std::size_t n, const char* what) {
 
 // One Assimp triangle mesh as a softgl Mesh; appends what it repaired to `warnings`.
 Mesh convert_mesh(const aiScene& scene, const aiMesh& source, std::size_t mesh_index,
-                  const ImportOptions& options, std::vector<std::string>& warnings) {
+                  const ImportOptions& options, const std::filesystem::path& path,
+                  std::vector<std::string>& warnings) {
   Mesh mesh;
   mesh.name = source.mName.length > 0 ? std::string(source.mName.C_Str())
                                       : "mesh " + std::to_string(mesh_index);
@@ -112,6 +114,12 @@ Mesh convert_mesh(const aiScene& scene, const aiMesh& source, std::size_t mesh_i
       mesh.normals.emplace_back(n.x, n.y, n.z);
     }
     if (source.HasVertexColors(0)) mesh.colors.push_back(finite_color(source.mColors[0][v]));
+    if (source.HasTextureCoords(0)) {
+      const aiVector3D& t = source.mTextureCoords[0][v];
+      // Non-finite coordinates sample as 0 (the sampler is safe either way; this keeps the
+      // mesh's data sane for every other user).
+      mesh.texcoords.emplace_back(std::isfinite(t.x) ? t.x : 0.0f, std::isfinite(t.y) ? t.y : 0.0f);
+    }
   }
   std::size_t skipped_faces = 0;  // points or lines that SortByPType left in a triangle mesh
   for (unsigned f = 0; f < source.mNumFaces; ++f) {
@@ -144,6 +152,11 @@ Mesh convert_mesh(const aiScene& scene, const aiMesh& source, std::size_t mesh_i
   scene::ImportedMaterial imported = scene::import_material(material);
   mesh.material = imported.material;
   mesh.material_name = std::move(imported.name);
+  if (!mesh.texcoords.empty()) {
+    scene::ImportedTexture texture = scene::import_texture(scene, material, path);
+    mesh.texture = std::move(texture.texture);
+    if (!texture.warning.empty()) warnings.push_back(label + ": " + texture.warning);
+  }
   return mesh;
 }
 
@@ -202,7 +215,7 @@ Model load_model(const std::filesystem::path& path, const ImportOptions& options
       ++dropped_meshes;  // SortByPType gave points and lines meshes of their own
       continue;
     }
-    Mesh mesh = convert_mesh(*scene, source, i, options, model.warnings);
+    Mesh mesh = convert_mesh(*scene, source, i, options, path, model.warnings);
     if (mesh.triangle_count() > 0) model.meshes.push_back(std::move(mesh));
   }
   if (dropped_meshes > 0) {

@@ -122,3 +122,44 @@ TEST(BuiltinScene, RendersTheTeapotSpheresAndFloor) {
 
 }  // namespace
 }  // namespace softgl
+
+namespace softgl {
+namespace {
+
+// The texturing issue's models drawn textured: the Cesium logo's blue and green appear on the
+// box and the truck, and nowhere without textures (their materials are white or grey).
+std::size_t logo_pixels(const Framebuffer& fb) {
+  std::size_t n = 0;
+  for (int y = 0; y < fb.height(); ++y) {
+    for (int x = 0; x < fb.width(); ++x) {
+      const glm::u8vec4 c = fb.rgba(x, y);
+      const bool green = c.g > c.r + 40 && c.g > c.b + 20;
+      const bool blue = c.b > c.r + 40 && c.b > c.g + 10;
+      n += green || blue;
+    }
+  }
+  return n;
+}
+
+TEST(TexturedModels, BoxAndMilkTruckShowTheirTextures) {
+  for (const char* file :
+       {"glTF2/BoxTextured-glTF/BoxTextured.gltf", "glTF/CesiumMilkTruck/CesiumMilkTruck.gltf"}) {
+    SCOPED_TRACE(file);
+    Scene scene;
+    scene.model = load_model(test::assimp_models_dir() / file);
+    RenderOptions options;
+    options.width = 240;
+    options.height = 180;
+    options.background = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    const Framebuffer textured = render_scene(scene, options);
+    options.textures = false;
+    const Framebuffer plain = render_scene(scene, options);
+    EXPECT_GT(logo_pixels(textured), 500u);
+    EXPECT_EQ(logo_pixels(plain), 0u);
+    write_png(textured,
+              test::output_dir() / (std::filesystem::path(file).stem().string() + "_textured.png"));
+  }
+}
+
+}  // namespace
+}  // namespace softgl
