@@ -73,6 +73,20 @@ bool gather_arrays(const Context& c, std::span<const std::size_t> indices, Verte
   return true;
 }
 
+std::size_t elements_in_buffers(const Context& c) {
+  std::size_t limit = SIZE_MAX;
+  for (const ClientArray* a :
+       {&c.vertex_array, &c.normal_array, &c.color_array, &c.texcoord_array}) {
+    if (!a->enabled || a->buffer == 0) continue;
+    std::size_t available = 0;
+    if (c.array_data(*a, available) == nullptr) return 0;
+    const std::size_t element = static_cast<std::size_t>(a->size * component_size(a->type));
+    const std::size_t stride = a->stride ? static_cast<std::size_t>(a->stride) : element;
+    limit = std::min(limit, available < element ? 0 : (available - element) / stride + 1);
+  }
+  return limit;
+}
+
 bool gather_elements(const Context& c, std::span<const std::size_t> elements, VertexBatch& batch) {
   batch.clear();
   if (elements.empty() || !c.vertex_array.enabled) return true;

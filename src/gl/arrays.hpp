@@ -18,6 +18,10 @@ struct ArrayVertex {
 // False when an enabled array cannot supply element `index` (its buffer is gone or too small).
 bool fetch_array_vertex(const Context& c, std::size_t index, ArrayVertex& out);
 
+// How many elements the enabled arrays that live in buffer objects can supply (SIZE_MAX when
+// none does: client memory is the program's to size). A draw reaching beyond draws nothing.
+std::size_t elements_in_buffers(const Context& c);
+
 // The vertices of `indices` in order, appended to `batch`; false as above.
 bool gather_arrays(const Context& c, std::span<const std::size_t> indices, VertexBatch& batch);
 

@@ -74,7 +74,10 @@ struct UserBuffer {
   bool y_up = true;    // OSMESA_Y_UP
 };
 
-inline constexpr int kMaxClipPlanes = 8;  // GL_MAX_CLIP_PLANES, Mesa's (GL asks for 6)
+inline constexpr int kMaxClipPlanes = 8;
+inline constexpr float kMaxLineWidth = 255.0f;  // GL_ALIASED_LINE_WIDTH_RANGE, Mesa's
+inline constexpr float kMaxPointSize =
+    255.0f;  // GL_ALIASED_POINT_SIZE_RANGE  // GL_MAX_CLIP_PLANES, Mesa's (GL asks for 6)
 
 struct ServerAttribs;  // gl/attrib_stack.hpp
 struct ClientAttribs;
@@ -145,6 +148,15 @@ class Context {
   GLenum shade_model = GL_SMOOTH;
   glm::bvec4 color_mask{true};
   std::array<GLint, 4> scissor_box{0, 0, 0, 0};
+  // The scissor box as a pixel rectangle, its far sides clamped to the int range (a box at
+  // x = 2^31 - 10 of width 2^31 - 1 must not overflow).
+  PixelRect scissor_rect() const {
+    const auto end = [](GLint origin, GLint size) {
+      return static_cast<int>(std::min<std::int64_t>(std::int64_t{origin} + size, INT32_MAX));
+    };
+    return {scissor_box[0], scissor_box[1], end(scissor_box[0], scissor_box[2]),
+            end(scissor_box[1], scissor_box[3])};
+  }
   std::array<GLint, 4> viewport{0, 0, 0, 0};
   bool viewport_initialised = false;
   GLclampd depth_near = 0.0, depth_far = 1.0;

@@ -48,6 +48,7 @@ inline GLenum enum_from_float(float v) {
 // Colours returned as integers map [-1, 1] to the whole GLint range (section 6.1.2),
 // truncated as Mesa does (the spec leaves the rounding open).
 inline GLint color_to_int(float v) {
+  if (!(v == v)) return 0;  // NaN (a material given as NaN): converting it would be undefined
   return static_cast<GLint>(std::clamp(static_cast<double>(v), -1.0, 1.0) * 2147483647.0);
 }
 

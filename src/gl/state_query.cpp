@@ -237,6 +237,10 @@ bool get_state(const Context& c, GLenum pname, StateValue& out) {
       return b.ints({d(c.texture_binding_2d)});
     case GL_MAX_TEXTURE_SIZE:
       return b.ints({d(kMaxTextureSize)});
+    case GL_ALIASED_LINE_WIDTH_RANGE:
+      return b.floats({1.0, kMaxLineWidth});
+    case GL_ALIASED_POINT_SIZE_RANGE:
+      return b.floats({1.0, kMaxPointSize});
     case GL_MAX_CLIP_PLANES:
       return b.ints({d(kMaxClipPlanes)});
     case GL_FOG_MODE:

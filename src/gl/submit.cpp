@@ -119,8 +119,7 @@ DrawState make_state(const Context& c, const Framebuffer& target) {
   s.depth_range_near = static_cast<float>(c.depth_near);
   s.depth_range_far = static_cast<float>(c.depth_far);
   if (c.scissor_test) {
-    const auto& b = c.scissor_box;
-    s.scissor = PixelRect{b[0], b[1], b[0] + b[2], b[1] + b[3]};
+    s.scissor = c.scissor_rect();
   }
   // Section 4.1.5: with no depth buffer the depth test always passes and nothing is written.
   s.depth_test = c.depth_test && c.depth_bits() > 0;
@@ -154,9 +153,11 @@ DrawState make_state(const Context& c, const Framebuffer& target) {
       break;
   }
   s.color_mask = c.color_mask;
-  s.point_size = c.point_size;
+  // Rasterised widths and sizes are clamped to the implementation's range (GL 2.1 sections
+  // 3.3, 3.4.2; GL_ALIASED_*_RANGE), Mesa's 1..255; glGet still returns what was asked.
+  s.point_size = std::min(c.point_size, kMaxPointSize);
   // Per-fragment operations and rasterization state of the pipeline (GL 2.1 3.4.2, 3.5.5, 4.1).
-  s.line_width = c.line_width;
+  s.line_width = std::min(c.line_width, kMaxLineWidth);
   s.alpha_test = c.alpha_test;
   s.alpha_func = depth_func_of(c.alpha_func);
   s.alpha_ref = c.alpha_ref;

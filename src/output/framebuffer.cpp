@@ -67,7 +67,9 @@ namespace {
 
 PixelRect clamp_rect(const std::optional<PixelRect>& r, int width, int height) {
   if (!r) return {0, 0, width, height};
-  return {std::max(r->x0, 0), std::max(r->y0, 0), std::min(r->x1, width), std::min(r->y1, height)};
+  // A rectangle wholly off the buffer comes out empty (x1 = x0), never inverted.
+  const int x0 = std::clamp(r->x0, 0, width), y0 = std::clamp(r->y0, 0, height);
+  return {x0, y0, std::clamp(r->x1, x0, width), std::clamp(r->y1, y0, height)};
 }
 
 }  // namespace

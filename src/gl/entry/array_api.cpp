@@ -132,7 +132,13 @@ void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
     error = GL_INVALID_VALUE;
   else if (mode > GL_POLYGON)
     error = GL_INVALID_ENUM;
-  std::vector<std::size_t> indices(error == GL_NO_ERROR ? static_cast<std::size_t>(count) : 0);
+  // Without the vertex array nothing is drawn (section 2.8), and elements beyond what the
+  // arrays' buffer objects hold draw nothing: both checked before the element list is made,
+  // so a count of two billion costs nothing.
+  const bool fits =
+      error == GL_NO_ERROR && c->vertex_array.enabled &&
+      static_cast<std::size_t>(first) + static_cast<std::size_t>(count) <= elements_in_buffers(*c);
+  std::vector<std::size_t> indices(fits ? static_cast<std::size_t>(count) : 0);
   std::iota(indices.begin(), indices.end(), static_cast<std::size_t>(first < 0 ? 0 : first));
   draw_elements_now(*c, error, mode, std::move(indices));
 }

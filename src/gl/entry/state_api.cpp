@@ -163,8 +163,7 @@ void GLAPIENTRY glClear(GLbitfield mask) {
     if (!c.bound()) return;
     std::optional<softgl::PixelRect> scissor;
     if (c.scissor_test) {
-      const auto& b = c.scissor_box;
-      scissor = softgl::PixelRect{b[0], b[1], b[0] + b[2], b[1] + b[3]};
+      scissor = c.scissor_rect();
     }
     if ((mask & GL_COLOR_BUFFER_BIT) && c.draw_buffer != GL_NONE)
       c.framebuffer().clear_color(c.clear_color, c.color_mask, scissor);
