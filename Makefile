@@ -41,7 +41,7 @@ test-sanitize: deps
 # sanitizer report, timeout (10 s) or 2 GiB of memory. Inputs that fail are left in
 # build-fuzz/artifacts/<target>/; docs/ROBUSTNESS.md says how to turn them into regression tests.
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS ?= fuzz_model_import fuzz_pipeline
+FUZZ_TARGETS ?= fuzz_model_import fuzz_pipeline fuzz_gl
 FUZZ_CFLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
 # Leaks inside Assimp itself (not softgl's) are suppressed; see fuzz/lsan-assimp.supp.
 FUZZ_ENV := LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan-assimp.supp \
@@ -55,7 +55,7 @@ fuzz: deps
 	  "-DCMAKE_CXX_FLAGS=$(FUZZ_CFLAGS)" > /dev/null
 	@cmake --build build-fuzz -j $(JOBS) --target $(FUZZ_TARGETS)
 	@failed=""; for t in $(FUZZ_TARGETS); do \
-	  case $$t in fuzz_pipeline) max_len=4096;; *) max_len=8192;; esac; \
+	  case $$t in fuzz_pipeline|fuzz_gl) max_len=4096;; *) max_len=8192;; esac; \
 	  rm -rf build-fuzz/corpus/$$t build-fuzz/artifacts/$$t; \
 	  mkdir -p build-fuzz/corpus/$$t build-fuzz/artifacts/$$t; \
 	  cp fuzz/corpus/$$t/* build-fuzz/corpus/$$t/; \
