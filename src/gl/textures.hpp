@@ -12,7 +12,7 @@
 
 namespace softgl::gl {
 
-struct Context;
+class Context;
 
 inline constexpr int kMaxTextureSize = 16384;  // GL_MAX_TEXTURE_SIZE, Mesa's
 inline constexpr int kMaxTextureLevels = 15;   // log2(16384) + 1
