@@ -884,43 +884,10 @@ class GlFuzz {
   }
 
   // --- known findings, left out until they are fixed (docs/ROBUSTNESS.md, "What the fuzzers
-  // found") unless GlRunOptions::workarounds is false; each is named as its minimised input
-  // was saved in build-fuzz/findings/. Remove a workaround with the fix.
-
-  // drawarrays-huge-count-allocates-before-checking (draw_arrays_note): glDrawArrays makes a
-  // vector of `count` indices (src/gl/entry/array_api.cpp) before it knows whether any array
-  // holds them, also with no array enabled: count 1.35e9 asks for 10.8 GB (over libFuzzer's
-  // malloc limit; GL_OUT_OF_MEMORY since 8323aa3 where the allocation fails, 10.8 GB of
-  // indices where it does not). Counts above 2^20 are left out.
-
-  // wide-line-time-grows-with-width-timeout (wide_line_note): draw_line runs its loop across a
-  // wide line `width` times for every fragment of the thin line, in every tile, each tested
-  // against the tile (src/pipeline/line_point_stage.cpp): one segment takes 0.2 s at width
-  // 1e5, 1.7 s at 1e6, 11 s at 1e7 (ASan build) on a 32x32 buffer. Widths above 1024 are left
-  // out.
-
-  // scissor-outside-window-clear-writes-past-buffer: with the scissor test on and a box wholly
-  // left or right of the window, Framebuffer::clear_color's clamped rectangle has x0 > x1 and
-  // std::fill(row + x0, row + x1, value) (src/output/framebuffer.cpp:86) writes on past the
-  // end of the colour buffer, the program's own memory in OSMesa (ASan heap-buffer-overflow).
-  // Scissor boxes keep x <= 0 <= x + width (the left edge of every window).
-  bool scissor_ok(GLint x, GLint width) const {
-    return !workarounds_ || (x <= 0 && static_cast<std::int64_t>(x) + width >= 0);
-  }
-
-  // getmaterialiv-nan-color-to-int (nan_color_note): glMaterialfv(face, GL_AMBIENT, {NaN...})
-  // then glGetMaterialiv (or the same with a light colour and glGetLightiv): color_to_int
-  // (src/gl/convert.hpp) clamps with std::clamp, which lets NaN through, and converts NaN to
-  // GLint (UBSan: float-cast-overflow). The program reads the floats first and leaves the
-  // integer query out when one is NaN.
-  template <class Get>
-  static bool has_nan(Get get) {
-    std::array<GLfloat, 32> v{};
-    get(v.data());
-    for (const GLfloat x : v)
-      if (x != x) return true;
-    return false;
-  }
+  // found") unless GlRunOptions::workarounds is false. None is open: the eleven found so far
+  // are fixed and replay from tests/regressions/fuzz_gl/. A new one that stops every run goes
+  // here as a test of the calls that reach it, guarded by workarounds_, with a comment naming
+  // its input, and goes away with the fix (this file's history has examples).
 
   // --- argument choices
 
@@ -1195,14 +1162,12 @@ class GlFuzz {
       case GlOp::LineWidthPointSize: {
         const std::uint8_t b = in_.byte();
         const GLfloat v = in_.real();
-        if (workarounds_ && (b & 1) && v > 1024.0f) return (void)skip();  // see wide_line_note
         if (charge(1)) (b & 1) ? glLineWidth(v) : glPointSize(v);
         return;
       }
       case GlOp::ViewportScissor: {
         const std::uint8_t b = in_.byte();
         const auto v = values<GLint>(4);
-        if (!(b & 1) && !scissor_ok(v[0], v[2])) return (void)skip();
         if (charge(1))
           (b & 1) ? glViewport(v[0], v[1], v[2], v[3]) : glScissor(v[0], v[1], v[2], v[3]);
         return;
@@ -1546,14 +1511,10 @@ class GlFuzz {
         if (b % 4 < 2) {
           const GLenum light = in_.pick(kGlLights), pname = in_.pick(kGlLightParams);
           if (b % 4 == 0) return glGetLightfv(light, pname, f.data());
-          if (workarounds_ && has_nan([&](GLfloat* v) { glGetLightfv(light, pname, v); }))
-            return (void)skip();  // see nan_color_note
           return glGetLightiv(light, pname, i.data());
         }
         const GLenum face = in_.pick(kGlFaces), pname = in_.pick(kGlMaterialParams);
         if (b % 4 == 2) return glGetMaterialfv(face, pname, f.data());
-        if (workarounds_ && has_nan([&](GLfloat* v) { glGetMaterialfv(face, pname, v); }))
-          return (void)skip();  // see nan_color_note
         return glGetMaterialiv(face, pname, i.data());
       }
       case GlOp::GetMisc: {
@@ -1799,7 +1760,6 @@ class GlFuzz {
     const std::uint8_t c = in_.byte();
     const GLint first = c % 4 < 2 ? 0 : c % 4 == 2 ? in_.byte() % 64 : in_.integer();
     const GLsizei n = count();
-    if (workarounds_ && n > (1 << 20)) return (void)skip();  // see draw_arrays_note
     // An erroneous call (negative first or count, unknown mode) must read nothing.
     const bool reads = first >= 0 && n > 0 && mode <= GL_POLYGON;
     if (reads &&
@@ -2047,7 +2007,7 @@ class GlFuzz {
 
   GlBytes in_;
   std::FILE* trace_;
-  bool workarounds_;
+  [[maybe_unused]] bool workarounds_;  // no finding is open
   Memory& memory_;
   GlRunResult result_;
   std::vector<std::uint8_t>& arena_;  // client arrays and buffer data
