@@ -257,6 +257,10 @@ TEST(OsMesaApi, RowLengthShorterThanTheWidthDrawsOverlappingRows) {
 }
 
 TEST(OsMesaApi, AllocationsTooLargeAreOutOfMemoryErrors) {
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan's operator new aborts on an impossible size instead of throwing std::bad_alloc.
+  GTEST_SKIP() << "AddressSanitizer does not throw std::bad_alloc";
+#endif
   Scoped c(OSMESA_RGBA);
   GLuint buffer = 0;
   glGenBuffers(1, &buffer);

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
                                              0,    0, 1, 0,    0, 0,    0, 1};
   static const GLdouble shift_rows[16] = {1, 0, 0, 0, 0, 1, 0, -0.5, 0, 0, 1, 0, 0, 0, 0, 1};
   GLint v;
-  GLfloat f[4];
+  GLfloat f[16]; /* room for a whole matrix */
   GLubyte px[4];
   int i;
   begin_program(argc, argv);
