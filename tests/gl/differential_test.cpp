@@ -61,20 +61,20 @@ struct Program {
 // Thresholds: a little below what was measured (docs/GL.md lists the measurements). Mesa's own
 // two software drivers agree on 99.7-100% of pixels for filled scenes and 98-99% for lines.
 const Program kPrograms[] = {
-    {"clear_viewport", 0.999, 45.0}, {"smooth_triangle", 0.997, 40.0},
-    {"depth_quads", 0.997, 35.0},    {"cull_front_face", 0.997, 35.0},
-    {"flat_provoking", 0.997, 35.0}, {"lighting", 0.997, 40.0},
-    {"matrices", 0.997, 35.0},       {"arrays_vbo", 0.997, 35.0},
-    {"display_lists", 0.997, 35.0},  {"errors", 0.999, 45.0},
-    {"read_pixels", 0.997, 35.0},    {"buffers", 0.997, 35.0},
-    {"lines_points", 0.98, 25.0},    {"state_queries", 0.999, 45.0},
-    {"color_types", 0.997, 35.0},    {"clipping", 0.997, 35.0},
-    {"normals_scale", 0.997, 35.0},  {"contexts", 0.999, 45.0},
-    {"attrib", 0.999, 45.0},         {"clipped_quad", 0.997, 35.0},
+    {"clear_viewport", 0.999, 45.0},  {"smooth_triangle", 0.997, 40.0},
+    {"depth_quads", 0.997, 35.0},     {"cull_front_face", 0.997, 35.0},
+    {"flat_provoking", 0.997, 35.0},  {"lighting", 0.997, 40.0},
+    {"matrices", 0.997, 35.0},        {"arrays_vbo", 0.997, 35.0},
+    {"display_lists", 0.997, 35.0},   {"errors", 0.999, 45.0},
+    {"read_pixels", 0.997, 35.0},     {"buffers", 0.997, 35.0},
+    {"lines_points", 0.98, 25.0},     {"state_queries", 0.999, 45.0},
+    {"color_types", 0.997, 35.0},     {"clipping", 0.997, 35.0},
+    {"normals_scale", 0.997, 35.0},   {"contexts", 0.999, 45.0},
+    {"attrib", 0.999, 45.0},          {"clipped_quad", 0.997, 35.0},
     {"fragment_ops", 0.975, 20.0},  // gaps: docs/GL.md
-    {"polygon_mode", 0.997, 30.0},   {"quad_split", 0.997, 35.0},
-    {"gears", 0.997, 30.0},          {"fog", 0.997, 30.0},
-    {"clip_planes", 0.997, 30.0},    {"blend_buffers", 0.997, 35.0},
+    {"polygon_mode", 0.997, 30.0},    {"quad_split", 0.997, 35.0},
+    {"gears", 0.997, 30.0},           {"fog", 0.997, 30.0},
+    {"clip_planes", 0.997, 30.0},     {"blend_buffers", 0.997, 35.0},
     {"texture_filters", 0.925, 30.0},  // a gap: docs/GL.md
     {"texture_env", 0.997, 35.0},
 };
