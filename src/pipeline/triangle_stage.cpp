@@ -102,16 +102,22 @@ glm::vec2 texcoord_at(const raster::TriangleSetup& t, const PixelWeights& w) {
 }
 
 // Section 3.8.8's level of detail from the derivatives of (s, t), taken as llvmpipe takes
-// them: finite differences across the 2x2 quad of pixels that holds the fragment (quads start
-// at even x and y), in x along the quad's upper row and in y down its left column.
+// them: finite differences across the 2x2 quad of pixels that holds the fragment, in x along
+// the quad's upper row and in y down its left column. llvmpipe counts rows from the top of
+// the framebuffer (Gallium's y points down; OSMesa flips the rows afterwards), so its quads
+// start at even rows counted from the top: in GL's rows, the quad's upper row is the one of
+// the parity of height - 1. Measured on Mesa 22.3 (docs/GL.md "Textures"): taking the lower
+// row as the origin changes the level blend of a perspective floor in a tenth of its pixels.
 float level_of_detail_at(const raster::TriangleSetup& t, const PixelWeights& w,
-                         const Texture2D& texture) {
+                         const Texture2D& texture, int framebuffer_height) {
   const double inv_twice_area = 1.0 / static_cast<double>(t.twice_area);
-  const int x0 = w.x & ~1, y0 = w.y & ~1;
-  const glm::vec2 origin = texcoord_at(t, weights_at_pixel(t, x0, y0, inv_twice_area));
+  const int top_parity = (framebuffer_height - 1) & 1;
+  const int x0 = w.x & ~1;
+  const int y_top = (w.y & 1) == top_parity ? w.y : w.y + 1;
+  const glm::vec2 origin = texcoord_at(t, weights_at_pixel(t, x0, y_top, inv_twice_area));
   texture::Derivatives d;
-  d.d_dx = texcoord_at(t, weights_at_pixel(t, x0 + 1, y0, inv_twice_area)) - origin;
-  d.d_dy = texcoord_at(t, weights_at_pixel(t, x0, y0 + 1, inv_twice_area)) - origin;
+  d.d_dx = texcoord_at(t, weights_at_pixel(t, x0 + 1, y_top, inv_twice_area)) - origin;
+  d.d_dy = texcoord_at(t, weights_at_pixel(t, x0, y_top - 1, inv_twice_area)) - origin;
   return texture::level_of_detail(texture, d);
 }
 
@@ -128,7 +134,8 @@ void fill_finished_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Sh
   fill_triangle(ctx, t, [&](const PixelWeights& w) {
     glm::vec4 color = shade(w);
     if (tex.texture != nullptr) {
-      const float lambda = needs_lod ? level_of_detail_at(t, w, *tex.texture) : 0.0f;
+      const float lambda =
+          needs_lod ? level_of_detail_at(t, w, *tex.texture, ctx.target.height()) : 0.0f;
       const glm::vec4 texel = texture::sample(*tex.texture, texcoord_at(t, w), lambda);
       color = texture::apply_environment(tex, tex.texture->format, color, texel);
     }

@@ -107,13 +107,42 @@ LinearTaps linear_taps(float s, int size, TextureWrap wrap) {
   return taps;
 }
 
+// Equation 3.29's (1 - f) tau1 + f tau2 in llvmpipe's 8-bit arithmetic, measured on Mesa 22.3
+// (docs/GL.md "Textures"): f truncated to 1/256ths, each component
+// a + ((b - a) * w + 128) >> 8 on the levels' 8-bit values (the shift floors). Texels are
+// 8-bit, so the quantisation is within half a step of the real-valued blend.
+glm::vec4 blend_levels(const glm::vec4& tau1, const glm::vec4& tau2, float f) {
+  const int weight = std::clamp(static_cast<int>(f * 256.0f), 0, 255);
+  glm::vec4 blended;
+  for (int c = 0; c < 4; ++c) {
+    const int a = static_cast<int>(std::lround(std::clamp(tau1[c], 0.0f, 1.0f) * 255.0f));
+    const int b = static_cast<int>(std::lround(std::clamp(tau2[c], 0.0f, 1.0f) * 255.0f));
+    // Floor division by 256 of a possibly negative product (>> on negative ints is
+    // implementation-defined before C++20, and spelled out here for the reader).
+    const int delta = (b - a) * weight + 128;
+    const int step = delta >= 0 ? delta / 256 : -((-delta + 255) / 256);
+    blended[c] = static_cast<float>(a + step) / 255.0f;
+  }
+  return blended;
+}
+
 }  // namespace
+
+float piecewise_linear_log2(float x) {
+  int exponent = 0;
+  const float mantissa = std::frexp(x, &exponent);  // x = mantissa * 2^exponent, [0.5, 1)
+  return static_cast<float>(exponent - 1) + (2.0f * mantissa - 1.0f);
+}
 
 float level_of_detail(const Texture2D& texture, const Derivatives& d) {
   const TextureImage& base = texture.levels[static_cast<std::size_t>(texture.base_level)];
   const glm::vec2 size(static_cast<float>(base.width), static_cast<float>(base.height));
-  const float rho = std::max(glm::length(d.d_dx * size), glm::length(d.d_dy * size));
-  const float lambda = rho > 0.0f ? std::log2(rho) : -1000.0f;
+  const glm::vec2 dx = d.d_dx * size, dy = d.d_dy * size;
+  const float rho_squared = std::max(glm::dot(dx, dx), glm::dot(dy, dy));
+  // lambda = log2(rho) = log2(rho^2) / 2, log2 taken piecewise linearly, as llvmpipe does.
+  const bool usable = rho_squared > 0.0f && std::isfinite(rho_squared);
+  const float lambda = usable ? 0.5f * piecewise_linear_log2(rho_squared)
+                              : (rho_squared > 0.0f ? 1000.0f : -1000.0f);
   return std::clamp(lambda, texture.min_lod, texture.max_lod);
 }
 
@@ -171,7 +200,7 @@ glm::vec4 sample(const Texture2D& texture, glm::vec2 st, float lambda) {
   const float f = lambda - std::floor(lambda);
   const glm::vec4 t1 = sample_level(texture, d1, filter, st);
   if (d1 == d2) return t1;
-  return (1.0f - f) * t1 + f * sample_level(texture, d2, filter, st);
+  return blend_levels(t1, sample_level(texture, d2, filter, st), f);
 }
 
 glm::vec4 apply_environment(const TextureState& state, TextureFormat format,

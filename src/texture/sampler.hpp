@@ -17,8 +17,15 @@ struct Derivatives {
 
 // lambda = log2(rho), rho the larger of the lengths of the two derivative vectors scaled to
 // level 0's texels (equation 3.17 with the spec's "max of the two lengths" choice of rho),
-// clamped to [min_lod, max_lod].
+// clamped to [min_lod, max_lod]. As llvmpipe (measured on Mesa 22.3: docs/GL.md "Textures"),
+// lambda is half of piecewise_linear_log2(rho^2): exact where rho^2 is a power of two, at
+// most 0.043 below log2(rho) between them. The spec lets lambda be approximated (3.8.8:
+// "rho ... may be approximated"); following Mesa keeps the blend of two levels the same.
 float level_of_detail(const Texture2D& texture, const Derivatives& derivatives);
+
+// log2(x) for finite x > 0, linear between powers of two: e + (m - 1) for x = m * 2^e,
+// m in [1, 2) (llvmpipe's lp_build_fast_log2). Exact at powers of two, at most 0.086 below.
+float piecewise_linear_log2(float x);
 
 // The filtered texel at (s, t) for level of detail `lambda`, as floats in [0, 1].
 glm::vec4 sample(const Texture2D& texture, glm::vec2 st, float lambda);

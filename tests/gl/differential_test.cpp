@@ -75,8 +75,8 @@ const Program kPrograms[] = {
     {"polygon_mode", 0.997, 30.0},    {"quad_split", 0.997, 35.0},
     {"gears", 0.997, 30.0},           {"fog", 0.997, 30.0},
     {"clip_planes", 0.997, 30.0},     {"blend_buffers", 0.997, 35.0},
-    {"texture_filters", 0.925, 30.0},  // a gap: docs/GL.md
-    {"texture_env", 0.997, 35.0},
+    {"texture_filters", 0.997, 40.0}, {"texture_env", 0.997, 35.0},
+    {"texture_sphere", 0.997, 35.0},
 };
 
 class Differential : public ::testing::TestWithParam<Program> {};

@@ -34,14 +34,35 @@ void expect_near(const glm::vec4& a, const glm::vec4& b) {
   for (int c = 0; c < 4; ++c) EXPECT_NEAR(a[c], b[c], 1e-5f) << "component " << c;
 }
 
+TEST(Sampler, PiecewiseLinearLog2IsExactAtPowersOfTwoAndLinearBetween) {
+  for (int e = -10; e <= 10; ++e) {
+    EXPECT_FLOAT_EQ(piecewise_linear_log2(std::ldexp(1.0f, e)), static_cast<float>(e));
+    EXPECT_FLOAT_EQ(piecewise_linear_log2(std::ldexp(1.5f, e)), e + 0.5f);
+    EXPECT_FLOAT_EQ(piecewise_linear_log2(std::ldexp(1.75f, e)), e + 0.75f);
+  }
+  // Never above log2, at most 0.0861 below it (at x = 1 / ln 2 in each octave).
+  for (float x = 0.01f; x < 100.0f; x *= 1.01f) {
+    EXPECT_LE(piecewise_linear_log2(x), std::log2(x) + 1e-6f) << x;
+    EXPECT_GE(piecewise_linear_log2(x), std::log2(x) - 0.0861f) << x;
+  }
+}
+
 TEST(Sampler, LevelOfDetailIsLog2OfTheLongerDerivativeInTexels) {
   Texture2D t = mipmapped(16);
   Derivatives d;
   d.d_dx = {1.0f / 16.0f, 0.0f};  // one texel per pixel: lambda 0
   d.d_dy = {0.0f, 0.5f / 16.0f};
   EXPECT_FLOAT_EQ(level_of_detail(t, d), 0.0f);
-  d.d_dy = {3.0f / 16.0f, 4.0f / 16.0f};  // length 5 texels
-  EXPECT_FLOAT_EQ(level_of_detail(t, d), std::log2(5.0f));
+  d.d_dx = {0.0f, 0.0f};
+  d.d_dy = {0.0f, 4.0f / 16.0f};  // four texels per pixel: exactly 2
+  EXPECT_FLOAT_EQ(level_of_detail(t, d), 2.0f);
+  // Length 5 texels: rho^2 = 25 = 1.5625 * 2^4, so lambda = (4 + 0.5625) / 2, as llvmpipe,
+  // 0.041 below log2(5).
+  d.d_dy = {3.0f / 16.0f, 4.0f / 16.0f};
+  EXPECT_FLOAT_EQ(level_of_detail(t, d), 2.28125f);
+  d.d_dx = {-4.0f / 16.0f, 3.0f / 16.0f};  // the same length in x: the same lambda
+  d.d_dy = {1.0f / 16.0f, 0.0f};
+  EXPECT_FLOAT_EQ(level_of_detail(t, d), 2.28125f);
   t.max_lod = 1.5f;
   EXPECT_FLOAT_EQ(level_of_detail(t, d), 1.5f);  // clamped to GL_TEXTURE_MAX_LOD
 }
@@ -80,7 +101,11 @@ TEST(Sampler, MipmapLevelsAreChosenAsEquations327To329Say) {
   EXPECT_NEAR(sample(t, {0.5f, 0.5f}, 1.6f).b, 20.0f / 255, 1e-6f);  // ceil(2.1) - 1 = 2
   EXPECT_NEAR(sample(t, {0.5f, 0.5f}, 9.0f).b, 40.0f / 255, 1e-6f);  // q = 4
   t.min_filter = TextureFilter::NearestMipmapLinear;
-  EXPECT_NEAR(sample(t, {0.5f, 0.5f}, 1.25f).b, (0.75f * 10 + 0.25f * 20) / 255, 1e-6f);
+  // Levels 1 and 2 (blue 10 and 20) blended by f in llvmpipe's 8 bits: 10 + (10 * 64 + 128) / 256
+  // = 13 for f = 1/4 (12.5 exactly), 10 + (10 * 192 + 128) / 256 = 18 for 3/4 (17.5).
+  EXPECT_NEAR(sample(t, {0.5f, 0.5f}, 1.25f).b, 13.0f / 255, 1e-6f);
+  EXPECT_NEAR(sample(t, {0.5f, 0.5f}, 1.75f).b, 18.0f / 255, 1e-6f);
+  EXPECT_NEAR(sample(t, {0.5f, 0.5f}, 1.0f).b, 10.0f / 255, 1e-6f);
   // The switch-over point is c = 0 for every filter pair (as llvmpipe and GL 3.1+; GL 2.1
   // asked for 1/2 with LINEAR / NEAREST_MIPMAP_*): 0.4 minifies (the nearest texel of level 0),
   // -0.1 magnifies (bilinear).
