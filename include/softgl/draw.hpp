@@ -15,18 +15,20 @@
 
 namespace softgl {
 
-// The ten primitive types of glBegin (GL 2.1 section 2.6.1).
+// The ten primitive types of glBegin (GL 2.1 section 2.6.1), with the values of their GL
+// enums (GL_POINTS 0 ... GL_POLYGON 9): the GL layer casts the mode straight to this type.
+// Note GL's order: GL_LINE_LOOP (2) comes before GL_LINE_STRIP (3).
 enum class PrimitiveType {
-  Points,
-  Lines,
-  LineStrip,
-  LineLoop,
-  Triangles,
-  TriangleStrip,
-  TriangleFan,
-  Quads,
-  QuadStrip,
-  Polygon,
+  Points = 0,
+  Lines = 1,
+  LineLoop = 2,
+  LineStrip = 3,
+  Triangles = 4,
+  TriangleStrip = 5,
+  TriangleFan = 6,
+  Quads = 7,
+  QuadStrip = 8,
+  Polygon = 9,
 };
 
 // The course text's three shading models (slides 46-50).

@@ -18,8 +18,9 @@ namespace {
 // side, so they take the front colour (GL 2.1 section 2.14.1) — unless they are the edges or
 // vertices of a back-facing polygon in line or point mode, which keep the polygon's facing.
 // Fog follows shading (GL 2.1 section 3.10).
+// `lambda` is the texture's level of detail at the fragment (0 for points: see draw_point).
 glm::vec4 shade_unfaced(const DrawContext& ctx, const Varyings& v, const Varyings& provoking,
-                        bool back_facing) {
+                        bool back_facing, float lambda) {
   glm::vec4 color = v.front_color;
   switch (ctx.state.shading) {
     case ShadingModel::Flat:
@@ -32,12 +33,10 @@ glm::vec4 shade_unfaced(const DrawContext& ctx, const Varyings& v, const Varying
       color = shade::shade_phong(ctx.state, v, !back_facing);
       break;
   }
-  // Texturing: lines and points have no 2x2 quads here, so they sample at level of detail 0
-  // (the magnification filter on the base level); docs/GL.md lists this.
   if (const Texture2D* texture = ctx.state.texture.texture) {
     const glm::vec2 st = glm::vec2(v.texcoord) / v.texcoord.w;
     color = texture::apply_environment(ctx.state.texture, texture->format, color,
-                                       texture::sample(*texture, st, 0.0f));
+                                       texture::sample(*texture, st, lambda));
   }
   return shade::apply_fog(ctx.state.fog, color, v.eye_position.z);
 }
@@ -88,6 +87,47 @@ bool keep_within_guard_band(const DrawContext& ctx, WindowVertex& a, WindowVerte
          std::isfinite(b.xy.y);
 }
 
+// (s, t) at parameter `t` of the segment a-b, perspective-correct (GL 2.1 equation 3.3).
+glm::vec2 line_texcoord_at(const WindowVertex& a, const WindowVertex& b, float t) {
+  const float qa = (1.0f - t) * a.inv_w, qb = t * b.inv_w;
+  const float blend = qa + qb != 0.0f ? qb / (qa + qb) : t;
+  const glm::vec4 tc = a.varyings.texcoord + blend * (b.varyings.texcoord - a.varyings.texcoord);
+  return glm::vec2(tc) / tc.w;
+}
+
+// A line's level of detail at the fragment (x, y), as llvmpipe computes it (measured on
+// Mesa 22.3 with x- and y-major lines of known texel scales: docs/GL.md "Textures"): the
+// line's attributes change along its major axis only, the parameter at a pixel being the
+// pixel centre's major coordinate's share of the segment, and the derivative is the
+// difference across the fragment's 2x2 quad along that axis, as for triangles
+// (quad_upper_row). The other derivative is 0, so a diagonal line takes the level of a
+// horizontal line with the same texels per column.
+float line_level_of_detail(const DrawContext& ctx, const WindowVertex& a, const WindowVertex& b,
+                           int x, int y) {
+  const Texture2D* texture = ctx.state.texture.texture;
+  if (texture == nullptr ||
+      (!texture->uses_mipmaps() && texture->min_filter == texture->mag_filter)) {
+    return 0.0f;
+  }
+  const glm::vec2 d = b.xy - a.xy;
+  const bool x_major = std::abs(d.x) >= std::abs(d.y);
+  const float extent = x_major ? d.x : d.y;
+  if (extent == 0.0f) return 0.0f;
+  const auto texcoord_at = [&](int major) {
+    const float start = x_major ? a.xy.x : a.xy.y;
+    return line_texcoord_at(a, b, (static_cast<float>(major) + 0.5f - start) / extent);
+  };
+  texture::Derivatives derivatives;
+  if (x_major) {
+    const int x0 = x & ~1;
+    derivatives.d_dx = texcoord_at(x0 + 1) - texcoord_at(x0);
+  } else {
+    const int y_top = quad_upper_row(y, ctx.target.height());
+    derivatives.d_dy = texcoord_at(y_top - 1) - texcoord_at(y_top);
+  }
+  return texture::level_of_detail(*texture, derivatives);
+}
+
 }  // namespace
 
 void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,
@@ -125,7 +165,7 @@ void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,
     const float qa = (1.0f - t) * wa.inv_w, qb = t * wb.inv_w;
     auto shade = [&] {
       return shade_unfaced(ctx, lerp_varyings(wa.varyings, wb.varyings, qb / (qa + qb)), provoking,
-                           back_facing);
+                           back_facing, line_level_of_detail(ctx, wa, wb, x, y));
     };
     const PixelRect& r = ctx.tile_rect;
     if (width == 1) {
@@ -154,8 +194,10 @@ void draw_point(DrawContext& ctx, std::span<const ClipVertex> vertices,
   ++ctx.primitive_stats->primitives_trivially_accepted;
   WindowVertex w;
   if (!to_window(ctx, vertices[primitive.v[0]], w)) return;
+  // A point's texture coordinates do not change across it: no derivatives, the base level
+  // under the magnification filter (as llvmpipe, measured: docs/GL.md).
   const glm::vec4 color =
-      shade_unfaced(ctx, w.varyings, vertices[primitive.provoking].varyings, back_facing);
+      shade_unfaced(ctx, w.varyings, vertices[primitive.provoking].varyings, back_facing, 0.0f);
   raster::for_each_point_fragment(w.xy, ctx.state.point_size, ctx.tile_rect, [&](int x, int y) {
     process_fragment(ctx, x, y, w.z, [&] { return color; });
   });

@@ -16,6 +16,16 @@ struct VertexCodes {
   bool valid = true;              // every clip coordinate finite
 };
 
+// The upper row of the 2x2 quad that holds row `y`, in GL's rows (y up), as llvmpipe forms
+// quads for texture derivatives: it counts rows from the top of the framebuffer (Gallium's y
+// points down; OSMesa flips the rows afterwards), so quads start at even rows counted from the
+// top, and their upper row is the one of the parity of height - 1. Measured on Mesa 22.3
+// (docs/GL.md "Textures"). The quad's columns start at even x.
+inline int quad_upper_row(int y, int framebuffer_height) {
+  const int top_parity = (framebuffer_height - 1) & 1;
+  return (y & 1) == top_parity ? y : y + 1;
+}
+
 void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
                    std::span<const VertexCodes> codes, const assembly::Primitive& primitive);
 // `back_facing`: the line or point is an edge or vertex of a back-facing polygon drawn with

@@ -103,17 +103,14 @@ glm::vec2 texcoord_at(const raster::TriangleSetup& t, const PixelWeights& w) {
 
 // Section 3.8.8's level of detail from the derivatives of (s, t), taken as llvmpipe takes
 // them: finite differences across the 2x2 quad of pixels that holds the fragment, in x along
-// the quad's upper row and in y down its left column. llvmpipe counts rows from the top of
-// the framebuffer (Gallium's y points down; OSMesa flips the rows afterwards), so its quads
-// start at even rows counted from the top: in GL's rows, the quad's upper row is the one of
-// the parity of height - 1. Measured on Mesa 22.3 (docs/GL.md "Textures"): taking the lower
-// row as the origin changes the level blend of a perspective floor in a tenth of its pixels.
+// the quad's upper row and in y down its left column (quad_upper_row). Measured on Mesa 22.3:
+// taking the lower row as the origin changes the level blend of a perspective floor in a
+// tenth of its pixels.
 float level_of_detail_at(const raster::TriangleSetup& t, const PixelWeights& w,
                          const Texture2D& texture, int framebuffer_height) {
   const double inv_twice_area = 1.0 / static_cast<double>(t.twice_area);
-  const int top_parity = (framebuffer_height - 1) & 1;
   const int x0 = w.x & ~1;
-  const int y_top = (w.y & 1) == top_parity ? w.y : w.y + 1;
+  const int y_top = quad_upper_row(w.y, framebuffer_height);
   const glm::vec2 origin = texcoord_at(t, weights_at_pixel(t, x0, y_top, inv_twice_area));
   texture::Derivatives d;
   d.d_dx = texcoord_at(t, weights_at_pixel(t, x0 + 1, y_top, inv_twice_area)) - origin;

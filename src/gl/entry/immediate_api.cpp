@@ -12,6 +12,21 @@ namespace {
 
 constexpr unsigned kPerVertex = kCompiled | kInsideBeginEnd;
 
+// glBegin and glDrawArrays/Elements cast the mode to PrimitiveType: the values must be GL's.
+constexpr bool same_value(PrimitiveType type, GLenum mode) {
+  return static_cast<GLenum>(type) == mode;
+}
+static_assert(same_value(PrimitiveType::Points, GL_POINTS) &&
+              same_value(PrimitiveType::Lines, GL_LINES) &&
+              same_value(PrimitiveType::LineLoop, GL_LINE_LOOP) &&
+              same_value(PrimitiveType::LineStrip, GL_LINE_STRIP) &&
+              same_value(PrimitiveType::Triangles, GL_TRIANGLES) &&
+              same_value(PrimitiveType::TriangleStrip, GL_TRIANGLE_STRIP) &&
+              same_value(PrimitiveType::TriangleFan, GL_TRIANGLE_FAN) &&
+              same_value(PrimitiveType::Quads, GL_QUADS) &&
+              same_value(PrimitiveType::QuadStrip, GL_QUAD_STRIP) &&
+              same_value(PrimitiveType::Polygon, GL_POLYGON));
+
 void vertex(float x, float y, float z, float w) {
   call<kPerVertex>([=](Context& c) {
     if (c.in_begin_end) c.emit_vertex({x, y, z, w});
