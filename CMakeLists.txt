@@ -12,15 +12,27 @@ endif()
 
 option(SOFTGL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SOFTGL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SOFTGL_SANITIZE_THREAD "Build with ThreadSanitizer; parallel loops on std::thread" OFF)
 option(SOFTGL_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(SOFTGL_BUILD_BENCH "Build the benchmarks (bench/, make bench)" ON)
 
 # Warnings are errors everywhere in our own code. No -march=native: the binary must run on
 # other CPUs (see ../shared/docs/toolchain-notes.md); SIMD goes through Highway's dispatch.
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+# No fused multiply-add contraction: the SIMD span loop (src/pipeline/span_shading.cpp) and the
+# per-fragment path must round every product and sum alike to give the same bytes, whatever
+# the target Highway picks at run time.
+add_compile_options(-ffp-contract=off)
 if(SOFTGL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# ThreadSanitizer (make test-tsan). Debian's oneTBB is not instrumented, so TSan would report
+# its task handoff as races; the parallel loop runs on std::thread instead (tiled_draw.cpp).
+if(SOFTGL_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+  add_compile_definitions(SOFTGL_PARALLEL_STD_THREAD=1)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -28,6 +40,7 @@ find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(hwy REQUIRED)
 find_package(Freetype REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 

@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test test-sanitize fuzz bench bench-stages clean format
+.PHONY: all deps configure build demo test test-sanitize test-tsan fuzz bench bench-stages clean format
 
 all: build
 
@@ -34,6 +34,18 @@ test-sanitize: deps
 	@cmake --build build-asan -j $(JOBS)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan-assimp.supp \
 	  ctest --test-dir build-asan --output-on-failure -j $(JOBS)
+
+# The threaded renderer's tests under ThreadSanitizer, in build-tsan/: the pipeline's Threads
+# tests (random scenes of every stage, 1 to 8 threads, and a mesh of several binning chunks).
+# Only test_pipeline is built: the rest of the suite draws on one thread, and the GL programs'
+# Mesa runs would report llvmpipe's own (uninstrumented) threads.
+TSAN_TESTS ?= Threads
+test-tsan: deps
+	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOFTGL_SANITIZE_THREAD=ON \
+	  -DSOFTGL_BUILD_BENCH=OFF > /dev/null
+	@cmake --build build-tsan -j $(JOBS) --target test_pipeline
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  ctest --test-dir build-tsan --output-on-failure -j $(JOBS) -R '$(TSAN_TESTS)'
 
 # libFuzzer targets (fuzz/, clang only) in build-fuzz/: each runs FUZZ_SECONDS on a copy of its
 # seed corpus (fuzz/corpus/<target>/ is never written), with a fixed -seed so that a run is

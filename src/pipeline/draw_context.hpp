@@ -8,6 +8,7 @@
 #include "core/vertex.hpp"
 #include "depth/depth_test.hpp"
 #include "output/blend.hpp"
+#include "pipeline/span_shading.hpp"
 #include "softgl/draw.hpp"
 #include "softgl/framebuffer.hpp"
 #include "textbook/scanline_fill.hpp"
@@ -38,6 +39,11 @@ struct DrawContext {
   std::uint32_t write_mask = ~0u;            // bytes of a pixel that glColorMask lets through
   std::uint32_t* fragment_counts = nullptr;  // the target's overdraw counters, or null
   double depth_steps = 16777215.0;           // 2^depth_bits - 1
+  // Flat and Gouraud triangles of the half-space rasterizer take the SIMD span loop
+  // (span_shading.hpp) when the state needs none of what it leaves out; span_state is its
+  // copy of the draw's depth and mask state.
+  bool fast_spans = false;
+  SpanState span_state{};
   std::vector<ClipVertex> clipped;           // scratch for the clipper
   textbook::ScanlineFiller scanline_filler;  // the ET and AET, reused by every triangle
 };

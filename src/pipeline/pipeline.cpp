@@ -136,6 +136,11 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   ctx.write_mask = color_write_mask(state.color_mask);
   ctx.fragment_counts = target.fragment_counts();
   ctx.depth_steps = std::ldexp(1.0, std::clamp(state.depth_bits, 1, 24)) - 1.0;
+  ctx.fast_spans = state.raster == RasterMethod::HalfSpace && !state.alpha_test && !state.blend &&
+                   !state.fog.enabled && state.texture.texture == nullptr &&
+                   ctx.fragment_counts == nullptr;
+  ctx.span_state = {state.depth_test, state.depth_write, state.depth_func, ctx.depth_steps,
+                    ctx.write_mask};
   if (ctx.clip_rect.x0 >= ctx.clip_rect.x1 || ctx.clip_rect.y0 >= ctx.clip_rect.y1) {
     if (stats_out) *stats_out = stats;
     return;  // nothing of the viewport is on the target

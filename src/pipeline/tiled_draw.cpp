@@ -9,9 +9,13 @@
 
 #include "softgl/pipeline.hpp"
 
+#if SOFTGL_PARALLEL_STD_THREAD
+#include <atomic>
+#else
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +31,7 @@ namespace {
 
 constexpr std::size_t kChunkPrimitives = 16384;
 
+#if !SOFTGL_PARALLEL_STD_THREAD
 // One arena per thread count, made once: creating worker threads per draw would cost more
 // than small draws take.
 tbb::task_arena& arena_for(int threads) {
@@ -40,6 +45,7 @@ tbb::task_arena& arena_for(int threads) {
   if (!arena) arena = std::make_unique<tbb::task_arena>(threads);
   return *arena;
 }
+#endif
 
 struct TileGrid {
   PixelRect area;  // the draw's clip rect
@@ -128,10 +134,30 @@ void parallel_for_range(std::size_t count, std::size_t grain, int threads,
     body(0, count);
     return;
   }
+#if SOFTGL_PARALLEL_STD_THREAD
+  // The ThreadSanitizer build (make test-tsan): Debian's oneTBB is not instrumented, so TSan
+  // cannot see the happens-before edges of its task handoff and reports races inside TBB.
+  // std::thread start and join are edges TSan knows; the ranges are the same grain-sized
+  // blocks, claimed from an atomic counter, so the work each call does is the same (the
+  // picture never depends on which thread drew a block).
+  grain = std::max<std::size_t>(grain, 1);
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t begin; (begin = next.fetch_add(grain)) < count;) {
+      body(begin, std::min(count, begin + grain));
+    }
+  };
+  std::vector<std::thread> workers;
+  const int extra = std::min(threads, hardware_thread_count()) - 1;
+  for (int k = 0; k < extra; ++k) workers.emplace_back(work);
+  work();
+  for (std::thread& worker : workers) worker.join();
+#else
   arena_for(threads).execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, grain),
                       [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
   });
+#endif
 }
 
 void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
@@ -194,6 +220,8 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       t.write_mask = ctx.write_mask;
       t.fragment_counts = ctx.fragment_counts;
       t.depth_steps = ctx.depth_steps;
+      t.fast_spans = ctx.fast_spans;
+      t.span_state = ctx.span_state;
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         for (const std::uint32_t i : bins[chunk * tiles + tile]) {
           t.primitive_stats = owner[i] == tile ? &tile_stats[tile] : &not_counted;

@@ -118,6 +118,39 @@ float level_of_detail_at(const raster::TriangleSetup& t, const PixelWeights& w,
   return texture::level_of_detail(texture, d);
 }
 
+// The fast path of fill_triangle for flat and Gouraud colours (DrawContext::fast_spans): the
+// covered runs of each row through the SIMD span loop, which computes per pixel what
+// fill_triangle, weights_at, process_fragment and pack_rgba8 compute (span_shading.hpp).
+// `colors` are the vertex colours to interpolate, or null for `flat_color` everywhere.
+void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t,
+                         glm::vec4 Varyings::*colors, const glm::vec4& flat_color) {
+  SpanTriangle s;
+  for (int k = 0; k < 3; ++k) {
+    const raster::EdgeFunction& e = t.edge[(k + 1) % 3];  // weight k: the edge opposite k
+    s.edge_a[k] = e.a;
+    s.edge_b[k] = e.b;
+    s.edge_c[k] = e.c;
+    s.inv_w[k] = t.vertex[k].inv_w;
+    if (colors != nullptr) s.color[k] = t.vertex[k].varyings.*colors;
+  }
+  s.inv_twice_area = 1.0 / static_cast<double>(t.twice_area);
+  s.z0 = t.vertex[0].z;
+  s.dz1 = t.vertex[1].z - s.z0;
+  s.dz2 = t.vertex[2].z - s.z0;
+  s.depth_offset = ctx.state.polygon_offset_fill ? polygon_offset(ctx.state, t) : 0.0f;
+  s.gouraud = colors != nullptr;
+  s.flat_color = pack_rgba8(flat_color);
+  ++ctx.primitive_stats->triangles_rasterized;
+  std::uint32_t* color = ctx.target.color_data();
+  float* depth = ctx.target.depth_data();
+  raster::for_each_covered_span(t, ctx.tile_rect, [&](int y, int x_begin, int x_end) {
+    ctx.stats.fragments_generated += static_cast<std::uint64_t>(x_end - x_begin);
+    ctx.stats.fragments_passed_depth +=
+        shade_span(ctx.span_state, s, y, x_begin, x_end, color + ctx.target.index(0, y),
+                   depth + ctx.target.depth_index(0, y));
+  });
+}
+
 // Fills with `shade(weights)`, then texturing (sections 3.8, 3.13) and fog (section 3.10: the
 // eye depth interpolated perspective-correctly like any varying), each when it is on.
 template <class Shade>
@@ -145,6 +178,14 @@ void fill_finished_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Sh
 void fill_shaded_triangle(DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing,
                           const glm::vec4& flat_color) {
   const DrawState& state = ctx.state;
+  if (ctx.fast_spans && state.shading != ShadingModel::Phong) {
+    fill_triangle_spans(ctx, t,
+                        state.shading == ShadingModel::Gouraud
+                            ? (front_facing ? &Varyings::front_color : &Varyings::back_color)
+                            : nullptr,
+                        flat_color);
+    return;
+  }
   switch (state.shading) {
     case ShadingModel::Flat:
       fill_finished_triangle(ctx, t, [&](const PixelWeights&) { return flat_color; });
@@ -255,7 +296,9 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
     if (!raster::setup_triangle(window[0], window[i], window[i + 1], ctx.clip_rect, setup)) {
       continue;
     }
-    if (culled) {
+    if (culled && ctx.fast_spans) {
+      fill_triangle_spans(ctx, setup, nullptr, *ctx.state.show_culled_as);
+    } else if (culled) {
       fill_triangle(ctx, setup, [&](const PixelWeights&) { return *ctx.state.show_culled_as; });
     } else {
       fill_shaded_triangle(

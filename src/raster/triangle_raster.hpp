@@ -44,4 +44,41 @@ void for_each_covered_pixel(const TriangleSetup& t, const PixelRect& region, Vis
   }
 }
 
+// Calls span(y, x_begin, x_end) for every row of `t` inside `region` with covered pixels,
+// bottom to top: exactly the pixels for_each_covered_pixel visits (tested), found per row in
+// integer arithmetic instead of per pixel. A triangle is convex, so the centres of a row that
+// pass all three edge tests form one run: each edge E(x) = E(x0) + step (x - x0) bounds it
+// on one side (step > 0: from the left, step < 0: from the right) or not at all (step = 0).
+template <class Span>
+void for_each_covered_span(const TriangleSetup& t, const PixelRect& region, Span&& span) {
+  const PixelRect r = intersect(t.bounds, region);
+  if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
+  const std::int64_t px0 = pixel_center_fixed(r.x0);
+  std::int64_t row[3];
+  std::int64_t step_x[3];
+  std::int64_t step_y[3];
+  for (int i = 0; i < 3; ++i) {
+    row[i] = t.edge[i].at(px0, pixel_center_fixed(r.y0)) + t.edge[i].bias;
+    step_x[i] = t.edge[i].a * kSubpixelScale;
+    step_y[i] = t.edge[i].b * kSubpixelScale;
+  }
+  const std::int64_t last = r.x1 - 1 - r.x0;  // the last column, counted from r.x0
+  for (int y = r.y0; y < r.y1; ++y) {
+    std::int64_t first = 0, final = last;  // the run [first, final], from r.x0
+    for (int i = 0; i < 3 && first <= final; ++i) {
+      if (step_x[i] > 0) {  // E >= 0 from k = ceil(-row / step) on
+        first = std::max(first, -floor_div(row[i], step_x[i]));
+      } else if (step_x[i] < 0) {  // E >= 0 up to k = floor(row / -step)
+        final = std::min(final, floor_div(row[i], -step_x[i]));
+      } else if (row[i] < 0) {
+        final = -1;  // an edge along the row with the row outside it
+      }
+    }
+    if (first <= final) {
+      span(y, r.x0 + static_cast<int>(first), r.x0 + static_cast<int>(final) + 1);
+    }
+    for (int i = 0; i < 3; ++i) row[i] += step_y[i];
+  }
+}
+
 }  // namespace softgl::raster

@@ -2,10 +2,12 @@
 // binned to 64x64 tiles drawn in parallel) gives the same colour and depth bytes and the same
 // DrawStats as the serial loop, for every thread count, over random scenes that exercise each
 // stage: clipping (near plane, guard band, user planes), culling, every primitive type, wide
-// lines, large points, polygon modes, blending, depth, scissor, fog, flat/Gouraud/Phong.
+// lines, large points, polygon modes, blending, depth, scissor, fog, textures,
+// flat/Gouraud/Phong. `make test-tsan` runs these under ThreadSanitizer.
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
 #include <random>
 
 #include "draw_helpers.hpp"
@@ -17,7 +19,24 @@ struct Scene {
   DrawState state;
   PrimitiveType type = PrimitiveType::Triangles;
   test::Vertices vertices;
+  std::vector<glm::vec2> texcoords;
+  std::shared_ptr<Texture2D> texture;  // what state.texture.texture points at, or null
 };
+
+// A 32 x 32 trilinear texture of random texels (shared by the scenes that texture).
+std::shared_ptr<Texture2D> random_texture(std::mt19937& rng) {
+  auto texture = std::make_shared<Texture2D>();
+  TextureImage base;
+  base.width = base.height = 32;
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (int i = 0; i < 32 * 32; ++i) {
+    base.texels.emplace_back(byte(rng), byte(rng), byte(rng), byte(rng));
+  }
+  texture->levels.push_back(std::move(base));
+  texture->min_filter = TextureFilter::LinearMipmapLinear;
+  generate_mipmaps(*texture);
+  return texture;
+}
 
 Scene random_scene(std::uint32_t seed, int width, int height) {
   std::mt19937 rng(seed);
@@ -62,6 +81,11 @@ Scene random_scene(std::uint32_t seed, int width, int height) {
   }
   s.state.fog.enabled = chance(0.15f);
   s.state.fog.density = 0.4f;
+  if (chance(0.3f)) {  // textured: levels of detail from 2x2 quads that cross tile edges
+    s.texture = random_texture(rng);
+    s.state.texture.texture = s.texture.get();
+    s.state.texture.env_mode = chance(0.5f) ? TextureEnvMode::Modulate : TextureEnvMode::Replace;
+  }
   const int count = 60 + static_cast<int>(seed % 40) * 4;
   for (int i = 0; i < count; ++i) {
     // Mostly in view, some far outside (the guard band), some behind the eye.
@@ -70,6 +94,7 @@ Scene random_scene(std::uint32_t seed, int width, int height) {
     s.vertices.positions.emplace_back(wide(rng) * reach, wide(rng) * reach, z, 1.0f);
     s.vertices.colors.emplace_back(unit(rng), unit(rng), unit(rng), unit(rng));
     s.vertices.normals.push_back(glm::normalize(glm::vec3(wide(rng), wide(rng), 1.0f)));
+    s.texcoords.emplace_back(4.0f * wide(rng), 4.0f * wide(rng));
   }
   return s;
 }
@@ -90,6 +115,9 @@ Result render(const Scene& scene, int threads, int width, int height) {
   call.vertices.positions = {&v.positions[0].x, 4, sizeof(glm::vec4), v.positions.size()};
   call.vertices.colors = {&v.colors[0].x, 4, sizeof(glm::vec4), v.colors.size()};
   call.vertices.normals = {&v.normals[0].x, 3, sizeof(glm::vec3), v.normals.size()};
+  if (scene.texture != nullptr) {
+    call.vertices.texcoords = {&scene.texcoords[0].x, 2, sizeof(glm::vec2), scene.texcoords.size()};
+  }
   call.vertices.vertex_count = v.positions.size();
   // Twice, so that the second draw blends and depth-tests against the first.
   for (int pass = 0; pass < 2; ++pass) {

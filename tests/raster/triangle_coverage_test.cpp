@@ -179,3 +179,46 @@ TEST(TriangleCoverage, EdgeValuesAreBarycentricWeights) {
 
 }  // namespace
 }  // namespace softgl::raster
+
+namespace softgl::raster {
+namespace {
+
+// The row runs of for_each_covered_span are exactly the pixels of for_each_covered_pixel:
+// random triangles of every size (slivers, huge ones reaching far beyond the region, ones on
+// pixel centres where the tie rule decides), inside random regions (tiles) that cut them.
+TEST(TriangleCoverage, SpansAreExactlyThePixelsTheEdgeTestsCover) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> small(0.0f, 24.0f), huge(-3000.0f, 3000.0f);
+  std::uniform_int_distribution<int> corner(-8, 30), on_centre(0, 20);
+  int compared = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    WindowVertex v[3];
+    for (auto& p : v) {
+      const int kind = trial % 3;
+      if (kind == 0) p = at(small(rng), small(rng));
+      if (kind == 1) p = at(huge(rng), huge(rng));
+      if (kind == 2) p = at(on_centre(rng) + 0.5f, on_centre(rng) + 0.5f);
+    }
+    const int x0 = corner(rng), y0 = corner(rng);
+    const PixelRect region{x0, y0, x0 + 1 + on_centre(rng), y0 + 1 + on_centre(rng)};
+    TriangleSetup t;
+    if (!setup_triangle(v[0], v[1], v[2], region, t)) continue;
+    PixelSet by_pixel, by_span;
+    for_each_covered_pixel(t, region, [&](int x, int y, const EdgeValues&) {
+      by_pixel.insert({x, y});
+    });
+    int last_row = -1 << 30;
+    for_each_covered_span(t, region, [&](int y, int x_begin, int x_end) {
+      EXPECT_GT(y, last_row) << "one run per row, bottom to top";
+      last_row = y;
+      EXPECT_LT(x_begin, x_end);
+      for (int x = x_begin; x < x_end; ++x) by_span.insert({x, y});
+    });
+    ASSERT_EQ(by_span, by_pixel) << "trial " << trial;
+    compared += !by_pixel.empty();
+  }
+  EXPECT_GT(compared, 500);  // a fifth or more of the trials cover pixels of their region
+}
+
+}  // namespace
+}  // namespace softgl::raster
