@@ -1,6 +1,8 @@
 // The textbook path and the production path give the same pixels: whole models rasterized by
 // the scanline ET/AET fill and by half-space edge functions, compared colour for colour and
-// depth for depth (issue: "Where they can produce the same pixels, tests prove they do").
+// depth for depth (issue: "Where they can produce the same pixels, tests prove they do"). For
+// flat and Gouraud colours the half-space side runs the SIMD span loop and the scanline side
+// the per-fragment path, so this also proves the two compute the same bytes.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -43,7 +45,8 @@ TEST(RasterEquivalence, WholeModelsAtSeveralSizes) {
     Scene scene;
     scene.model = load_model(path);
     for (const auto& [w, h] : {std::pair{64, 48}, std::pair{320, 240}, std::pair{1001, 333}}) {
-      for (const ShadingModel shading : {ShadingModel::Flat, ShadingModel::Phong}) {
+      for (const ShadingModel shading :
+           {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
         RenderOptions options;
         options.width = w;
         options.height = h;
