@@ -105,8 +105,10 @@ void BM_RasterCoverage(benchmark::State& s) {
   const float side = std::sqrt(2.0f * float(s.range(0)));
   const PixelRect rect{0, 0, kWidth, kHeight};
   raster::TriangleSetup setup;
-  raster::setup_triangle(window_vertex(100.25f, 100.5f), window_vertex(100.25f + side, 100.5f),
-                         window_vertex(100.25f, 100.5f + side), rect, setup);
+  const WindowVertex a = window_vertex(100.25f, 100.5f);
+  const WindowVertex b = window_vertex(100.25f + side, 100.5f);
+  const WindowVertex c = window_vertex(100.25f, 100.5f + side);
+  raster::setup_triangle(a, b, c, rect, setup);
   std::int64_t covered = 0;
   for (auto _ : s) {
     raster::for_each_covered_pixel(setup, rect,

@@ -1,7 +1,9 @@
 #pragma once
 // What every primitive stage of one draw shares: the state, the target, the viewport
 // transform, the clip planes and the counters.
+#include <array>
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "clip/clip.hpp"
@@ -9,6 +11,7 @@
 #include "depth/depth_test.hpp"
 #include "output/blend.hpp"
 #include "pipeline/span_shading.hpp"
+#include "raster/fixed_point.hpp"
 #include "softgl/draw.hpp"
 #include "softgl/framebuffer.hpp"
 #include "textbook/scanline_fill.hpp"
@@ -39,13 +42,19 @@ struct DrawContext {
   std::uint32_t write_mask = ~0u;            // bytes of a pixel that glColorMask lets through
   std::uint32_t* fragment_counts = nullptr;  // the target's overdraw counters, or null
   double depth_steps = 16777215.0;           // 2^depth_bits - 1
+  double depth_step = 1.0 / 16777215.0;      // 1 / depth_steps
   // Flat and Gouraud triangles of the half-space rasterizer take the SIMD span loop
   // (span_shading.hpp) when the state needs none of what it leaves out; span_state is its
   // copy of the draw's depth and mask state.
   bool fast_spans = false;
   SpanState span_state{};
-  std::vector<ClipVertex> clipped;           // scratch for the clipper
-  textbook::ScanlineFiller scanline_filler;  // the ET and AET, reused by every triangle
+  // The window vertex of every vertex the draw processed, where VertexCodes::windowed says
+  // it has one (inside the guard band): made once per vertex, shared by its triangles.
+  std::span<const WindowVertex> window_vertices;
+  std::vector<Span> spans;          // scratch: one triangle's runs, reused by every triangle
+  std::vector<ClipVertex> clipped;  // scratch for the clipper
+  std::array<WindowVertex, 16> clipped_window;  // scratch: a clipped polygon's window vertices
+  textbook::ScanlineFiller scanline_filler;     // the ET and AET, reused by every triangle
 };
 
 // Perspective division and viewport transform (gl-rules "Coordinates"). Returns false for a
@@ -59,6 +68,15 @@ inline bool to_window(const DrawContext& ctx, const ClipVertex& v, WindowVertex&
   out.inv_w = inv_w;
   out.varyings = v.varyings;
   return std::isfinite(out.xy.x) && std::isfinite(out.xy.y) && std::isfinite(out.z);
+}
+
+// to_window, and false too for a vertex beyond kMaxWindowCoordinate: the clipper keeps
+// vertices in the guard band; this only catches what float precision lets slip at coordinates
+// near 1e36, so that setup's integers can never overflow.
+inline bool to_window_in_setup_range(const DrawContext& ctx, const ClipVertex& v,
+                                     WindowVertex& out) {
+  return to_window(ctx, v, out) && std::abs(out.xy.x) <= raster::kMaxWindowCoordinate &&
+         std::abs(out.xy.y) <= raster::kMaxWindowCoordinate;
 }
 
 // Output merging of one fragment that passed its tests (course text slide 4): blending when
@@ -90,7 +108,10 @@ inline bool depth_passes(DrawContext& ctx, std::size_t index, float z) {
   // for 0 <= v < 2^52, (v + 2^52) - 2^52 is v rounded to an integer in double arithmetic.
   constexpr double kRound = 4503599627370496.0;  // 2^52
   const double steps = (static_cast<double>(z) * ctx.depth_steps + kRound) - kRound;
-  z = static_cast<float>(steps / ctx.depth_steps);
+  // steps * (1 / depth_steps) rounds to the same float as steps / depth_steps for every step
+  // of every depth size 1..24 bits (tested exhaustively: DepthQuantisation), and a multiply
+  // is several times cheaper than a division.
+  z = static_cast<float>(steps * ctx.depth_step);
   if (!depth::depth_stage(ctx.state, z, ctx.target.depth_data()[index])) return false;
   ++ctx.stats.fragments_passed_depth;
   return true;

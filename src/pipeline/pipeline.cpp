@@ -63,6 +63,7 @@ PixelRect clip_rect_of(const DrawState& state, const Framebuffer& target) {
 
 struct DrawBuffers {
   std::vector<ClipVertex> vertices;
+  std::vector<WindowVertex> window_vertices;
   std::vector<pipeline::VertexCodes> codes;
   std::vector<assembly::Primitive> primitives;
 };
@@ -136,27 +137,39 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   ctx.write_mask = color_write_mask(state.color_mask);
   ctx.fragment_counts = target.fragment_counts();
   ctx.depth_steps = std::ldexp(1.0, std::clamp(state.depth_bits, 1, 24)) - 1.0;
+  ctx.depth_step = 1.0 / ctx.depth_steps;
   ctx.fast_spans = state.raster == RasterMethod::HalfSpace && !state.alpha_test && !state.blend &&
                    !state.fog.enabled && state.texture.texture == nullptr &&
                    ctx.fragment_counts == nullptr;
-  ctx.span_state = {state.depth_test, state.depth_write, state.depth_func, ctx.depth_steps,
-                    ctx.write_mask};
+  ctx.span_state = {state.depth_test, state.depth_write, state.depth_func,
+                    ctx.depth_steps,  ctx.depth_step,    ctx.write_mask};
   if (ctx.clip_rect.x0 >= ctx.clip_rect.x1 || ctx.clip_rect.y0 >= ctx.clip_rect.y1) {
     if (stats_out) *stats_out = stats;
     return;  // nothing of the viewport is on the target
   }
 
-  // Outcodes, once per vertex (the text's Cohen-Sutherland codes, slide 8, in 3D).
+  // Outcodes, once per vertex (the text's Cohen-Sutherland codes, slide 8, in 3D), and the
+  // window vertex of every vertex inside the guard band, which its triangles share.
   codes.assign(vertices.size(), pipeline::VertexCodes{});
+  std::vector<WindowVertex>& window_vertices = buffers.window_vertices;
+  window_vertices.resize(vertices.size());
+  pipeline::parallel_for_range(vertices.size(), 4096, threads, [&](std::size_t i0, std::size_t i1) {
+    for (std::size_t i = i0; i < i1; ++i) {
+      const glm::vec4& c = vertices[i].clip;
+      pipeline::VertexCodes& code = codes[i];
+      code.valid =
+          std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+      code.view_volume = clip::compute_outcode(c);
+      code.guard_band = clip::compute_outcode(c, ctx.planes);
+      code.user = clip::compute_user_outcode(c, ctx.planes);
+      code.windowed = code.valid && code.guard_band == 0 &&
+                      pipeline::to_window_in_setup_range(ctx, vertices[i], window_vertices[i]);
+    }
+  });
+  ctx.window_vertices = window_vertices;
   clip::Outcode any_outside_view_volume = 0;
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const glm::vec4& c = vertices[i].clip;
-    codes[i].valid =
-        std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
-    codes[i].view_volume = clip::compute_outcode(c);
-    codes[i].guard_band = clip::compute_outcode(c, ctx.planes);
-    codes[i].user = clip::compute_user_outcode(c, ctx.planes);
-    any_outside_view_volume |= codes[i].view_volume | codes[i].user;
+  for (const pipeline::VertexCodes& code : codes) {
+    any_outside_view_volume |= code.view_volume | code.user;
   }
 
   // Primitive assembly, then each primitive through clipping, culling, raster and merging in

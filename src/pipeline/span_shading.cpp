@@ -59,8 +59,8 @@ hn::Vec<PixelTag> channel_bits(FloatVec v) {
   return hn::BitCast(PixelTag(), hn::ConvertTo(Int32Tag(), scaled));
 }
 
-std::uint32_t ShadeSpan(const SpanState& state, const SpanTriangle& t, int y, int x_begin,
-                        int x_end, std::uint32_t* color_row, float* depth_row) {
+std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Span* spans,
+                         std::size_t count, const SpanTarget& target) {
   const DoubleTag dd;
   const FloatTag df;
   const Int64Tag di;
@@ -69,75 +69,95 @@ std::uint32_t ShadeSpan(const SpanState& state, const SpanTriangle& t, int y, in
   constexpr std::size_t kMaxLanes = 32;  // AVX-512 has 8 doubles; room for wider targets
   if (lanes > kMaxLanes) return 0;       // unreachable on x86; keeps the arrays below safe
 
-  // Edge k at pixel x: a (256 x + 128) + b (256 y + 128) + c, exact in int64; lane i of the
-  // first step holds pixel x_begin + i, and each step adds a * 256 * lanes.
-  const std::int64_t py = static_cast<std::int64_t>(y) * 256 + 128;
-  const std::int64_t px = static_cast<std::int64_t>(x_begin) * 256 + 128;
-  hn::Vec<Int64Tag> edge[3], edge_step[3];
+  // Edge k at pixel (x, y): a (256 x + 128) + b (256 y + 128) + c, exact in int64. Lane i of a
+  // row's first step holds pixel x_begin + i (lane_offset: a * 256 * i), and each step adds
+  // a * 256 * lanes.
+  hn::Vec<Int64Tag> lane_offset[3], edge_step[3];
   for (int k = 0; k < 3; ++k) {
-    HWY_ALIGN std::int64_t first[kMaxLanes];
+    HWY_ALIGN std::int64_t offsets[kMaxLanes];
     const std::int64_t per_pixel = t.edge_a[k] * 256;
-    const std::int64_t start = t.edge_a[k] * px + t.edge_b[k] * py + t.edge_c[k];
     for (std::size_t i = 0; i < lanes; ++i) {
-      first[i] = start + per_pixel * static_cast<std::int64_t>(i);
+      offsets[i] = per_pixel * static_cast<std::int64_t>(i);
     }
-    edge[k] = hn::Load(di, first);
+    lane_offset[k] = hn::Load(di, offsets);
     edge_step[k] = hn::Set(di, per_pixel * static_cast<std::int64_t>(lanes));
   }
   const hn::Vec<DoubleTag> inv_twice_area = hn::Set(dd, t.inv_twice_area);
   const hn::Vec<DoubleTag> depth_steps = hn::Set(dd, state.depth_steps);
+  const hn::Vec<DoubleTag> depth_step = hn::Set(dd, state.depth_step);
   const hn::Vec<DoubleTag> round_shift = hn::Set(dd, 4503599627370496.0);  // 2^52
+  const FloatVec inv_w[3] = {hn::Set(df, t.inv_w[0]), hn::Set(df, t.inv_w[1]),
+                             hn::Set(df, t.inv_w[2])};
+  const FloatVec z0 = hn::Set(df, t.z0), dz1 = hn::Set(df, t.dz1), dz2 = hn::Set(df, t.dz2);
+  const FloatVec depth_offset = hn::Set(df, t.depth_offset);
+  const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  FloatVec color[3][4];
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 4; ++c) color[k][c] = hn::Set(df, t.color[k][c]);
+  }
   const hn::Vec<PixelTag> write_mask = hn::Set(du, state.write_mask);
   const hn::Vec<PixelTag> flat_color = hn::Set(du, t.flat_color);
-  std::uint32_t passed = 0;
+  std::uint64_t passed = 0;
 
-  for (int x = x_begin; x < x_end; x += static_cast<int>(lanes)) {
-    const FloatMask covered = hn::FirstN(df, static_cast<std::size_t>(x_end - x));
-    // weights_at: screen weights in double, rounded to float; perspective weights.
-    FloatVec screen[3], perspective[3];
+  for (std::size_t n = 0; n < count; ++n) {
+    const Span& span = spans[n];
+    const std::int64_t py = static_cast<std::int64_t>(span.y) * 256 + 128;
+    const std::int64_t px = static_cast<std::int64_t>(span.x_begin) * 256 + 128;
+    hn::Vec<Int64Tag> edge[3];
     for (int k = 0; k < 3; ++k) {
-      screen[k] = hn::DemoteTo(df, hn::Mul(hn::ConvertTo(dd, edge[k]), inv_twice_area));
-      perspective[k] = hn::Mul(screen[k], hn::Set(df, t.inv_w[k]));
+      const std::int64_t start = t.edge_a[k] * px + t.edge_b[k] * py + t.edge_c[k];
+      edge[k] = hn::Add(hn::Set(di, start), lane_offset[k]);
     }
-    FloatVec sum = hn::Zero(df);
-    for (int k = 0; k < 3; ++k) sum = hn::Add(sum, perspective[k]);
-    for (int k = 0; k < 3; ++k) perspective[k] = hn::Div(perspective[k], sum);
+    std::uint32_t* color_row =
+        target.color + static_cast<std::size_t>(span.y) * target.color_row_length;
+    float* depth_row = target.depth + static_cast<std::size_t>(span.y) * target.depth_row_length;
 
-    FloatMask pass = covered;
-    if (state.depth_test) {
-      // fill_triangle's depth, then depth_passes.
-      FloatVec z = hn::Add(hn::Set(df, t.z0), hn::Mul(screen[1], hn::Set(df, t.dz1)));
-      z = hn::Add(hn::Add(z, hn::Mul(screen[2], hn::Set(df, t.dz2))), hn::Set(df, t.depth_offset));
-      const FloatVec clamped = hn::IfThenElse(hn::IsNaN(z), hn::Zero(df),
-                                              hn::Min(hn::Max(z, hn::Zero(df)), hn::Set(df, 1.0f)));
-      const hn::Vec<DoubleTag> steps = hn::Sub(
-          hn::Add(hn::Mul(hn::PromoteTo(dd, clamped), depth_steps), round_shift), round_shift);
-      const FloatVec quantised = hn::DemoteTo(df, hn::Div(steps, depth_steps));
-      const FloatVec stored = hn::MaskedLoad(covered, df, depth_row + x);
-      pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
-      if (state.depth_write) hn::BlendedStore(quantised, pass, df, depth_row + x);
-    }
-
-    hn::Vec<PixelTag> color = flat_color;
-    if (t.gouraud) {
-      hn::Vec<PixelTag> packed = hn::Zero(du);
-      for (int c = 0; c < 4; ++c) {
-        // interpolate: (p0 c0 + p1 c1) + p2 c2
-        const FloatVec value = hn::Add(hn::Add(hn::Mul(perspective[0], hn::Set(df, t.color[0][c])),
-                                               hn::Mul(perspective[1], hn::Set(df, t.color[1][c]))),
-                                       hn::Mul(perspective[2], hn::Set(df, t.color[2][c])));
-        packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(value), 8 * c));
+    for (int x = span.x_begin; x < span.x_end; x += static_cast<int>(lanes)) {
+      const FloatMask covered = hn::FirstN(df, static_cast<std::size_t>(span.x_end - x));
+      // weights_at: screen weights in double, rounded to float; perspective weights.
+      FloatVec screen[3], perspective[3];
+      for (int k = 0; k < 3; ++k) {
+        screen[k] = hn::DemoteTo(df, hn::Mul(hn::ConvertTo(dd, edge[k]), inv_twice_area));
+        perspective[k] = hn::Mul(screen[k], inv_w[k]);
       }
-      color = packed;
+      FloatVec sum = zero;
+      for (int k = 0; k < 3; ++k) sum = hn::Add(sum, perspective[k]);
+      for (int k = 0; k < 3; ++k) perspective[k] = hn::Div(perspective[k], sum);
+
+      FloatMask pass = covered;
+      if (state.depth_test) {
+        // fill_triangle's depth, then depth_passes.
+        FloatVec z = hn::Add(z0, hn::Mul(screen[1], dz1));
+        z = hn::Add(hn::Add(z, hn::Mul(screen[2], dz2)), depth_offset);
+        const FloatVec clamped = hn::IfThenElse(hn::IsNaN(z), zero, hn::Min(hn::Max(z, zero), one));
+        const hn::Vec<DoubleTag> steps = hn::Sub(
+            hn::Add(hn::Mul(hn::PromoteTo(dd, clamped), depth_steps), round_shift), round_shift);
+        const FloatVec quantised = hn::DemoteTo(df, hn::Mul(steps, depth_step));
+        const FloatVec stored = hn::MaskedLoad(covered, df, depth_row + x);
+        pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
+        if (state.depth_write) hn::BlendedStore(quantised, pass, df, depth_row + x);
+      }
+
+      hn::Vec<PixelTag> packed = flat_color;
+      if (t.gouraud) {
+        packed = hn::Zero(du);
+        for (int c = 0; c < 4; ++c) {
+          // interpolate: (p0 c0 + p1 c1) + p2 c2
+          const FloatVec value = hn::Add(
+              hn::Add(hn::Mul(perspective[0], color[0][c]), hn::Mul(perspective[1], color[1][c])),
+              hn::Mul(perspective[2], color[2][c]));
+          packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(value), 8 * c));
+        }
+      }
+      const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
+      if (state.write_mask != 0xFFFFFFFFu) {
+        const hn::Vec<PixelTag> old = hn::MaskedLoad(write, du, color_row + x);
+        packed = hn::Or(hn::AndNot(write_mask, old), hn::And(packed, write_mask));
+      }
+      hn::BlendedStore(packed, write, du, color_row + x);
+      passed += hn::CountTrue(df, pass);
+      for (int k = 0; k < 3; ++k) edge[k] = hn::Add(edge[k], edge_step[k]);
     }
-    const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
-    if (state.write_mask != 0xFFFFFFFFu) {
-      const hn::Vec<PixelTag> old = hn::MaskedLoad(write, du, color_row + x);
-      color = hn::Or(hn::AndNot(write_mask, old), hn::And(color, write_mask));
-    }
-    hn::BlendedStore(color, write, du, color_row + x);
-    passed += static_cast<std::uint32_t>(hn::CountTrue(df, pass));
-    for (int k = 0; k < 3; ++k) edge[k] = hn::Add(edge[k], edge_step[k]);
   }
   return passed;
 }
@@ -148,11 +168,11 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace softgl::pipeline {
 
-HWY_EXPORT(ShadeSpan);
+HWY_EXPORT(ShadeSpans);
 
-std::uint32_t shade_span(const SpanState& state, const SpanTriangle& triangle, int y, int x_begin,
-                         int x_end, std::uint32_t* color_row, float* depth_row) {
-  return HWY_DYNAMIC_DISPATCH(ShadeSpan)(state, triangle, y, x_begin, x_end, color_row, depth_row);
+std::uint64_t shade_spans(const SpanState& state, const SpanTriangle& triangle, const Span* spans,
+                          std::size_t count, const SpanTarget& target) {
+  return HWY_DYNAMIC_DISPATCH(ShadeSpans)(state, triangle, spans, count, target);
 }
 
 }  // namespace softgl::pipeline

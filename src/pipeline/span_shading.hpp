@@ -8,6 +8,7 @@
 // Every lane computes what the per-fragment path computes for its pixel, in the same IEEE
 // operations in the same order (the build turns off floating-point contraction), so the
 // picture is the same bytes whichever path, target or thread drew it.
+#include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
 
@@ -36,12 +37,27 @@ struct SpanState {
   bool depth_write = true;
   DepthFunc depth_func = DepthFunc::Less;
   double depth_steps = 16777215.0;  // 2^depth_bits - 1
+  double depth_step = 1.0 / 16777215.0;
   std::uint32_t write_mask = 0xFFFFFFFFu;
 };
 
-// Shades pixels x_begin <= x < x_end of row y (pixel centres (x + 1/2, y + 1/2)); color_row
-// and depth_row point at pixel x = 0 of the row. Returns how many passed the depth test.
-std::uint32_t shade_span(const SpanState& state, const SpanTriangle& triangle, int y, int x_begin,
-                         int x_end, std::uint32_t* color_row, float* depth_row);
+// One run of covered pixels x_begin <= x < x_end on row y (pixel centres (x + 1/2, y + 1/2)).
+struct Span {
+  int y = 0, x_begin = 0, x_end = 0;
+};
+
+// Where the loop writes: pixel (x, y) is color[y * color_row_length + x] and
+// depth[y * depth_row_length + x].
+struct SpanTarget {
+  std::uint32_t* color = nullptr;
+  std::size_t color_row_length = 0;
+  float* depth = nullptr;
+  std::size_t depth_row_length = 0;
+};
+
+// Shades every pixel of `spans` (the runs of one triangle). Returns how many passed the depth
+// test.
+std::uint64_t shade_spans(const SpanState& state, const SpanTriangle& triangle, const Span* spans,
+                          std::size_t count, const SpanTarget& target);
 
 }  // namespace softgl::pipeline

@@ -66,8 +66,7 @@ struct TileRange {
   bool rejected = false;  // trivially rejected (the text's case 2)
 };
 
-TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid,
-                   std::span<const ClipVertex> vertices, std::span<const VertexCodes> codes,
+TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid, std::span<const VertexCodes> codes,
                    const assembly::Primitive& p) {
   clip::Outcode all_outside = 0xff, needs_clipping = 0;
   std::uint8_t all_user_outside = 0xff;
@@ -86,10 +85,10 @@ TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid,
     // their bounding box, widened by what a wide line or a large point adds around it.
     float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
     for (int k = 0; k < p.count; ++k) {
-      WindowVertex w;
-      if (!to_window(ctx, vertices[p.v[k]], w)) return {};  // dropped in the stage
-      x0 = std::min(x0, w.xy.x), y0 = std::min(y0, w.xy.y);
-      x1 = std::max(x1, w.xy.x), y1 = std::max(y1, w.xy.y);
+      if (!codes[p.v[k]].windowed) return {};  // dropped in the stage
+      const glm::vec2 xy = ctx.window_vertices[p.v[k]].xy;
+      x0 = std::min(x0, xy.x), y0 = std::min(y0, xy.y);
+      x1 = std::max(x1, xy.x), y1 = std::max(y1, xy.y);
     }
     const float margin =
         std::max(ctx.state.line_width, ctx.state.point_size) * 0.5f + 2.0f;  // + rounding
@@ -186,7 +185,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
     for (std::size_t chunk = first; chunk < last; ++chunk) {
       const std::size_t end = std::min(primitives.size(), (chunk + 1) * kChunkPrimitives);
       for (std::size_t i = chunk * kChunkPrimitives; i < end; ++i) {
-        const TileRange r = tiles_of(ctx, grid, vertices, codes, primitives[i]);
+        const TileRange r = tiles_of(ctx, grid, codes, primitives[i]);
         if (r.skipped) continue;
         if (r.rejected) {
           ++rejected[chunk];  // counted here, as the serial loop counts it in the stage
@@ -220,6 +219,8 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       t.write_mask = ctx.write_mask;
       t.fragment_counts = ctx.fragment_counts;
       t.depth_steps = ctx.depth_steps;
+      t.depth_step = ctx.depth_step;
+      t.window_vertices = ctx.window_vertices;
       t.fast_spans = ctx.fast_spans;
       t.span_state = ctx.span_state;
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {

@@ -30,7 +30,7 @@ PixelWeights weights_at(const raster::TriangleSetup& t, const raster::EdgeValues
   float sum = 0.0f;
   for (int k = 0; k < 3; ++k) {
     w.screen[k] = static_cast<float>(static_cast<double>(e.w[k]) * inv_twice_area);
-    w.perspective[k] = w.screen[k] * t.vertex[k].inv_w;
+    w.perspective[k] = w.screen[k] * t.vertex[k]->inv_w;
     sum += w.perspective[k];
   }
   for (int k = 0; k < 3; ++k) w.perspective[k] /= sum;
@@ -50,16 +50,17 @@ PixelWeights weights_at_pixel(const raster::TriangleSetup& t, int x, int y, doub
 
 template <class Member>
 Member interpolate(const raster::TriangleSetup& t, const float* weights, Member Varyings::*member) {
-  return weights[0] * (t.vertex[0].varyings.*member) + weights[1] * (t.vertex[1].varyings.*member) +
-         weights[2] * (t.vertex[2].varyings.*member);
+  return weights[0] * (t.vertex[0]->varyings.*member) +
+         weights[1] * (t.vertex[1]->varyings.*member) +
+         weights[2] * (t.vertex[2]->varyings.*member);
 }
 
 // glPolygonOffset (GL 2.1 section 3.5.5): factor * m + units * r, where m is the largest
 // depth slope max(|dz/dx|, |dz/dy|) of the triangle in window space and r the smallest
 // difference the depth buffer resolves.
 float polygon_offset(const DrawState& state, const raster::TriangleSetup& t) {
-  const glm::dvec2 a(t.vertex[0].xy), b(t.vertex[1].xy), c(t.vertex[2].xy);
-  const double za = t.vertex[0].z, zb = t.vertex[1].z, zc = t.vertex[2].z;
+  const glm::dvec2 a(t.vertex[0]->xy), b(t.vertex[1]->xy), c(t.vertex[2]->xy);
+  const double za = t.vertex[0]->z, zb = t.vertex[1]->z, zc = t.vertex[2]->z;
   const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
   double slope = 0.0;
   if (det != 0.0) {
@@ -84,8 +85,8 @@ void fill_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& sha
     w.y = y;
     // z0 + b1 (z1 - z0) + b2 (z2 - z0): a triangle of constant depth gets exactly that depth
     // at every pixel, so coplanar geometry compares equal as it does in a fixed-point buffer.
-    const float z0 = t.vertex[0].z;
-    const float z = z0 + w.screen[1] * (t.vertex[1].z - z0) + w.screen[2] * (t.vertex[2].z - z0);
+    const float z0 = t.vertex[0]->z;
+    const float z = z0 + w.screen[1] * (t.vertex[1]->z - z0) + w.screen[2] * (t.vertex[2]->z - z0);
     process_fragment(ctx, x, y, z + depth_offset, [&] { return shade(w); });
   };
   if (ctx.state.raster == RasterMethod::Scanline) {
@@ -130,25 +131,31 @@ void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t,
     s.edge_a[k] = e.a;
     s.edge_b[k] = e.b;
     s.edge_c[k] = e.c;
-    s.inv_w[k] = t.vertex[k].inv_w;
-    if (colors != nullptr) s.color[k] = t.vertex[k].varyings.*colors;
+    s.inv_w[k] = t.vertex[k]->inv_w;
+    if (colors != nullptr) s.color[k] = t.vertex[k]->varyings.*colors;
   }
   s.inv_twice_area = 1.0 / static_cast<double>(t.twice_area);
-  s.z0 = t.vertex[0].z;
-  s.dz1 = t.vertex[1].z - s.z0;
-  s.dz2 = t.vertex[2].z - s.z0;
+  s.z0 = t.vertex[0]->z;
+  s.dz1 = t.vertex[1]->z - s.z0;
+  s.dz2 = t.vertex[2]->z - s.z0;
   s.depth_offset = ctx.state.polygon_offset_fill ? polygon_offset(ctx.state, t) : 0.0f;
   s.gouraud = colors != nullptr;
   s.flat_color = pack_rgba8(flat_color);
   ++ctx.primitive_stats->triangles_rasterized;
-  std::uint32_t* color = ctx.target.color_data();
-  float* depth = ctx.target.depth_data();
+  std::vector<Span>& spans = ctx.spans;
+  spans.clear();
+  std::uint64_t fragments = 0;
   raster::for_each_covered_span(t, ctx.tile_rect, [&](int y, int x_begin, int x_end) {
-    ctx.stats.fragments_generated += static_cast<std::uint64_t>(x_end - x_begin);
-    ctx.stats.fragments_passed_depth +=
-        shade_span(ctx.span_state, s, y, x_begin, x_end, color + ctx.target.index(0, y),
-                   depth + ctx.target.depth_index(0, y));
+    spans.push_back({y, x_begin, x_end});
+    fragments += static_cast<std::uint64_t>(x_end - x_begin);
   });
+  if (spans.empty()) return;
+  const SpanTarget target{ctx.target.color_data(),
+                          static_cast<std::size_t>(ctx.target.row_length()),
+                          ctx.target.depth_data(), static_cast<std::size_t>(ctx.target.width())};
+  ctx.stats.fragments_generated += fragments;
+  ctx.stats.fragments_passed_depth +=
+      shade_spans(ctx.span_state, s, spans.data(), spans.size(), target);
 }
 
 // Fills with `shade(weights)`, then texturing (sections 3.8, 3.13) and fog (section 3.10: the
@@ -245,33 +252,32 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
     ++ctx.primitive_stats->primitives_trivially_rejected;
     return;
   }
-  std::array<ClipVertex, 3> input{vertices[ids[0]], vertices[ids[1]], vertices[ids[2]]};
-  std::span<const ClipVertex> polygon = input;
+  // The window vertices of the (clipped) polygon: a triangle inside the guard band uses the
+  // draw's window vertices, made once per vertex (pipeline.cpp); a clipped one makes its own.
+  std::array<WindowVertex, 16>& window = ctx.clipped_window;
+  std::array<const WindowVertex*, 16> corners;
+  std::array<glm::vec2, 16> window_xy;
+  std::size_t n = 0;
   if ((ca.guard_band | cb.guard_band | cc.guard_band | ca.user | cb.user | cc.user) == 0) {
-    ++ctx.primitive_stats->primitives_trivially_accepted;  // case 1, within the guard band
+    ++ctx.primitive_stats->primitives_trivially_accepted;      // case 1, within the guard band
+    if (!ca.windowed || !cb.windowed || !cc.windowed) return;  // w <= 0 or beyond setup's range
+    n = 3;
+    for (int k = 0; k < 3; ++k) corners[k] = &ctx.window_vertices[ids[k]];
   } else {
     ++ctx.primitive_stats->primitives_clipped;
+    const std::array<ClipVertex, 3> input{vertices[ids[0]], vertices[ids[1]], vertices[ids[2]]};
     clip::ClipCounters counters;
     const bool kept = clip::clip_polygon_homogeneous(input, ctx.planes, ctx.clipped, &counters);
     ctx.primitive_stats->clip_intersections += counters.intersections;
     if (!kept) return;
-    polygon = ctx.clipped;
-  }
-
-  // Perspective division and viewport transform of the (clipped) polygon.
-  std::array<WindowVertex, 16> window;
-  std::array<glm::vec2, 16> window_xy;
-  const std::size_t n = std::min<std::size_t>(polygon.size(), window.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!to_window(ctx, polygon[i], window[i])) return;
-    // The clipper keeps vertices in the guard band; this only catches what float precision
-    // lets slip at coordinates near 1e36, so that setup's integers can never overflow.
-    if (std::abs(window[i].xy.x) > raster::kMaxWindowCoordinate ||
-        std::abs(window[i].xy.y) > raster::kMaxWindowCoordinate) {
-      return;
+    // Perspective division and viewport transform of the clipped polygon.
+    n = std::min<std::size_t>(ctx.clipped.size(), window.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!to_window_in_setup_range(ctx, ctx.clipped[i], window[i])) return;
+      corners[i] = &window[i];
     }
-    window_xy[i] = window[i].xy;
   }
+  for (std::size_t i = 0; i < n; ++i) window_xy[i] = corners[i]->xy;
 
   // Facing from the window-space area of the whole polygon (GL 2.1 section 2.14.1).
   const double area = cull::twice_signed_area(std::span(window_xy.data(), n));
@@ -293,7 +299,7 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
   // diagonals are watertight under the tie-break rule.
   raster::TriangleSetup setup;
   for (std::size_t i = 1; i + 1 < n; ++i) {
-    if (!raster::setup_triangle(window[0], window[i], window[i + 1], ctx.clip_rect, setup)) {
+    if (!raster::setup_triangle(*corners[0], *corners[i], *corners[i + 1], ctx.clip_rect, setup)) {
       continue;
     }
     if (culled && ctx.fast_spans) {

@@ -17,12 +17,12 @@ std::int64_t ceil_div(std::int64_t a, std::int64_t b) {
 
 bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
                     const PixelRect& clip_rect, TriangleSetup& out) {
-  out.vertex[0] = v0;
-  out.vertex[1] = v1;
-  out.vertex[2] = v2;
+  out.vertex[0] = &v0;
+  out.vertex[1] = &v1;
+  out.vertex[2] = &v2;
   for (int i = 0; i < 3; ++i) {
-    out.x[i] = snap_to_subpixel(out.vertex[i].xy.x);
-    out.y[i] = snap_to_subpixel(out.vertex[i].xy.y);
+    out.x[i] = snap_to_subpixel(out.vertex[i]->xy.x);
+    out.y[i] = snap_to_subpixel(out.vertex[i]->xy.y);
   }
   std::int64_t area =
       (out.x[1] - out.x[0]) * (out.y[2] - out.y[0]) - (out.y[1] - out.y[0]) * (out.x[2] - out.x[0]);

@@ -26,7 +26,9 @@ struct EdgeFunction {
 };
 
 struct TriangleSetup {
-  WindowVertex vertex[3];       // in counter-clockwise order
+  // In counter-clockwise order; they point at the caller's window vertices, which must
+  // outlive the setup (no copy of their varyings per triangle).
+  const WindowVertex* vertex[3] = {};
   std::int64_t x[3], y[3];      // snapped window coordinates, 1/256 pixel
   EdgeFunction edge[3];         // edge[i] runs from vertex i to vertex i+1
   std::int64_t twice_area = 0;  // E_0 + E_1 + E_2 at any point, > 0
@@ -35,9 +37,11 @@ struct TriangleSetup {
 
 // Snaps the triangle, orders it counter-clockwise and builds its edge functions. Returns false
 // when it covers no pixel centre for certain: zero area after snapping, or a bounding box
-// outside `clip_rect`.
+// outside `clip_rect`. `out` points at v0, v1 and v2 (TriangleSetup::vertex).
 bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
                     const PixelRect& clip_rect, TriangleSetup& out);
+bool setup_triangle(WindowVertex&&, WindowVertex&&, WindowVertex&&, const PixelRect&,
+                    TriangleSetup&) = delete;  // `out` would point at temporaries
 
 // Screen-space barycentric weights of a covered pixel: the edge functions opposite each
 // vertex (vertex 0 is opposite edge 1, ...), exact integers that sum to twice_area.

@@ -167,7 +167,8 @@ TEST(TriangleCoverage, DegenerateAndTinyTriangles) {
 
 TEST(TriangleCoverage, EdgeValuesAreBarycentricWeights) {
   TriangleSetup t;
-  ASSERT_TRUE(setup_triangle(at(0, 0), at(64, 0), at(0, 64), kEverywhere, t));
+  const WindowVertex a = at(0, 0), b = at(64, 0), c = at(0, 64);
+  ASSERT_TRUE(setup_triangle(a, b, c, kEverywhere, t));
   for_each_covered_pixel(t, kEverywhere, [&](int x, int y, const EdgeValues& e) {
     EXPECT_EQ(e.w[0] + e.w[1] + e.w[2], t.twice_area);
     const double px = x + 0.5, py = y + 0.5;

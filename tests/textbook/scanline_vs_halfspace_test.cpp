@@ -26,8 +26,8 @@ WindowVertex window_vertex(const FixedPoint& p) {
 PixelSet half_space(const FixedPoint (&t)[3], const PixelRect& clip) {
   PixelSet pixels;
   raster::TriangleSetup setup;
-  if (!raster::setup_triangle(window_vertex(t[0]), window_vertex(t[1]), window_vertex(t[2]), clip,
-                              setup)) {
+  const WindowVertex v0 = window_vertex(t[0]), v1 = window_vertex(t[1]), v2 = window_vertex(t[2]);
+  if (!raster::setup_triangle(v0, v1, v2, clip, setup)) {
     return pixels;
   }
   raster::for_each_covered_pixel(setup, clip, [&](int x, int y, const raster::EdgeValues&) {
