@@ -3,6 +3,7 @@
 // when its centre is inside all three edges, ties broken by the left/bottom ownership rule so
 // that triangles sharing an edge cover each pixel of it exactly once.
 #include <algorithm>
+#include <cmath>
 
 #include "raster/triangle_setup.hpp"
 
@@ -49,6 +50,35 @@ void for_each_covered_pixel(const TriangleSetup& t, const PixelRect& region, Vis
 // integer arithmetic instead of per pixel. A triangle is convex, so the centres of a row that
 // pass all three edge tests form one run: each edge E(x) = E(x0) + step (x - x0) bounds it
 // on one side (step > 0: from the left, step < 0: from the right) or not at all (step = 0).
+// The first k in [0, last + 1] with row + step k >= 0, for step > 0 (last + 1: none). The
+// quotient is estimated in double (a multiply; an integer division per edge and row cost more
+// than the rest of a small triangle's setup) and corrected exactly: once clamped to the row,
+// the estimate is off by at most one.
+inline std::int64_t first_inside(std::int64_t row, std::int64_t step, double inv_step,
+                                 std::int64_t last) {
+  const double estimate = std::ceil(-static_cast<double>(row) * inv_step);
+  std::int64_t k =
+      static_cast<std::int64_t>(std::clamp(estimate, 0.0, static_cast<double>(last + 1)));
+  while (k > 0 && row + step * (k - 1) >= 0) --k;
+  while (k <= last && row + step * k < 0) ++k;
+  return k;
+}
+
+// The last k in [-1, last] with row + step k >= 0, for step < 0 (-1: none).
+inline std::int64_t last_inside(std::int64_t row, std::int64_t step, double inv_step,
+                                std::int64_t last) {
+  const double estimate = std::floor(-static_cast<double>(row) * inv_step);
+  std::int64_t k = static_cast<std::int64_t>(std::clamp(estimate, -1.0, static_cast<double>(last)));
+  while (k < last && row + step * (k + 1) >= 0) ++k;
+  while (k >= 0 && row + step * k < 0) --k;
+  return k;
+}
+
+// Calls span(y, x_begin, x_end) for every row of `t` inside `region` with covered pixels,
+// bottom to top: exactly the pixels for_each_covered_pixel visits (tested), found per row in
+// integer arithmetic instead of per pixel. A triangle is convex, so the centres of a row that
+// pass all three edge tests form one run: each edge E(x) = E(x0) + step (x - x0) bounds it
+// on one side (step > 0: from the left, step < 0: from the right) or not at all (step = 0).
 template <class Span>
 void for_each_covered_span(const TriangleSetup& t, const PixelRect& region, Span&& span) {
   const PixelRect r = intersect(t.bounds, region);
@@ -57,19 +87,21 @@ void for_each_covered_span(const TriangleSetup& t, const PixelRect& region, Span
   std::int64_t row[3];
   std::int64_t step_x[3];
   std::int64_t step_y[3];
+  double inv_step_x[3];
   for (int i = 0; i < 3; ++i) {
     row[i] = t.edge[i].at(px0, pixel_center_fixed(r.y0)) + t.edge[i].bias;
     step_x[i] = t.edge[i].a * kSubpixelScale;
     step_y[i] = t.edge[i].b * kSubpixelScale;
+    inv_step_x[i] = step_x[i] != 0 ? 1.0 / static_cast<double>(step_x[i]) : 0.0;
   }
   const std::int64_t last = r.x1 - 1 - r.x0;  // the last column, counted from r.x0
   for (int y = r.y0; y < r.y1; ++y) {
     std::int64_t first = 0, final = last;  // the run [first, final], from r.x0
     for (int i = 0; i < 3 && first <= final; ++i) {
-      if (step_x[i] > 0) {  // E >= 0 from k = ceil(-row / step) on
-        first = std::max(first, -floor_div(row[i], step_x[i]));
-      } else if (step_x[i] < 0) {  // E >= 0 up to k = floor(row / -step)
-        final = std::min(final, floor_div(row[i], -step_x[i]));
+      if (step_x[i] > 0) {
+        first = std::max(first, first_inside(row[i], step_x[i], inv_step_x[i], last));
+      } else if (step_x[i] < 0) {
+        final = std::min(final, last_inside(row[i], step_x[i], inv_step_x[i], last));
       } else if (row[i] < 0) {
         final = -1;  // an edge along the row with the row outside it
       }
