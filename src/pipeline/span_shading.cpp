@@ -1,7 +1,8 @@
 // The fast fragment loop (span_shading.hpp), once per SIMD target through Highway's
 // foreach_target, with the best one picked at run time (HWY_DYNAMIC_DISPATCH). Each step
 // mirrors a line of the per-fragment path, which the comments name:
-//   weights_at (triangle_stage.cpp)  -> screen and perspective weights
+//   weights_at (triangle_stage.cpp)  -> screen weights from the setup's planes, perspective
+//                                       weights
 //   fill_triangle                    -> the depth z0 + s1 dz1 + s2 dz2 (+ polygon offset)
 //   depth_passes (draw_context.hpp)  -> clamp, quantise to the buffer's steps, test, write
 //   interpolate + pack_rgba8         -> the Gouraud colour, packed to RGBA8
@@ -17,15 +18,26 @@ HWY_BEFORE_NAMESPACE();
 namespace softgl::pipeline::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// Doubles set the lane count (the weights are computed in double, as in weights_at); the
-// floats, integers and pixels of a step are vectors of as many lanes.
-using DoubleTag = hn::ScalableTag<double>;
-using FloatTag = hn::Rebind<float, DoubleTag>;
-using Int64Tag = hn::Rebind<std::int64_t, DoubleTag>;
-using Int32Tag = hn::Rebind<std::int32_t, DoubleTag>;
-using PixelTag = hn::Rebind<std::uint32_t, DoubleTag>;
+// Floats set the lane count (16 with AVX-512); the depth's quantisation runs in double on
+// each half; pixels are uint32 vectors of as many lanes.
+using FloatTag = hn::ScalableTag<float>;
+using HalfTag = hn::Half<FloatTag>;
+using Int32Tag = hn::Rebind<std::int32_t, FloatTag>;
+using PixelTag = hn::Rebind<std::uint32_t, FloatTag>;
 using FloatVec = hn::Vec<FloatTag>;
 using FloatMask = hn::Mask<FloatTag>;
+
+// depth_passes' quantisation of clamped depths, in double: round(z * steps) * (1 / steps),
+// on a vector of floats whose doubles fill one vector (half a float vector, or one lane).
+template <class D>
+hn::Vec<D> quantise_depth(D d, hn::Vec<D> z, const SpanState& state) {
+  const hn::Rebind<double, D> dd;
+  const auto round_shift = hn::Set(dd, 4503599627370496.0);  // 2^52: adding it rounds
+  const auto steps =
+      hn::Sub(hn::Add(hn::Mul(hn::PromoteTo(dd, z), hn::Set(dd, state.depth_steps)), round_shift),
+              round_shift);
+  return hn::DemoteTo(d, hn::Mul(steps, hn::Set(dd, state.depth_step)));
+}
 
 FloatMask depth_test_mask(DepthFunc func, FloatVec incoming, FloatVec stored) {
   const FloatTag df;
@@ -61,33 +73,18 @@ hn::Vec<PixelTag> channel_bits(FloatVec v) {
 
 std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Span* spans,
                          std::size_t count, const SpanTarget& target) {
-  const DoubleTag dd;
   const FloatTag df;
-  const Int64Tag di;
+  [[maybe_unused]] const HalfTag dh;  // unused by the one-lane scalar target
   const PixelTag du;
-  const std::size_t lanes = hn::Lanes(dd);
-  constexpr std::size_t kMaxLanes = 32;  // AVX-512 has 8 doubles; room for wider targets
-  if (lanes > kMaxLanes) return 0;       // unreachable on x86; keeps the arrays below safe
+  const std::size_t lanes = hn::Lanes(df);
 
-  // Edge k at pixel (x, y): a (256 x + 128) + b (256 y + 128) + c, exact in int64. Lane i of a
-  // row's first step holds pixel x_begin + i (lane_offset: a * 256 * i), and each step adds
-  // a * 256 * lanes.
-  hn::Vec<Int64Tag> lane_offset[3], edge_step[3];
+  const raster::WeightPlanes& w = t.weights;
+  const FloatVec lane = hn::Iota(df, 0.0f);  // x - x_begin of each lane
+  FloatVec dx[3], inv_w[3];
   for (int k = 0; k < 3; ++k) {
-    HWY_ALIGN std::int64_t offsets[kMaxLanes];
-    const std::int64_t per_pixel = t.edge_a[k] * 256;
-    for (std::size_t i = 0; i < lanes; ++i) {
-      offsets[i] = per_pixel * static_cast<std::int64_t>(i);
-    }
-    lane_offset[k] = hn::Load(di, offsets);
-    edge_step[k] = hn::Set(di, per_pixel * static_cast<std::int64_t>(lanes));
+    dx[k] = hn::Set(df, w.dx[k]);
+    inv_w[k] = hn::Set(df, t.inv_w[k]);
   }
-  const hn::Vec<DoubleTag> inv_twice_area = hn::Set(dd, t.inv_twice_area);
-  const hn::Vec<DoubleTag> depth_steps = hn::Set(dd, state.depth_steps);
-  const hn::Vec<DoubleTag> depth_step = hn::Set(dd, state.depth_step);
-  const hn::Vec<DoubleTag> round_shift = hn::Set(dd, 4503599627370496.0);  // 2^52
-  const FloatVec inv_w[3] = {hn::Set(df, t.inv_w[0]), hn::Set(df, t.inv_w[1]),
-                             hn::Set(df, t.inv_w[2])};
   const FloatVec z0 = hn::Set(df, t.z0), dz1 = hn::Set(df, t.dz1), dz2 = hn::Set(df, t.dz2);
   const FloatVec depth_offset = hn::Set(df, t.depth_offset);
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
@@ -101,38 +98,39 @@ std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Sp
 
   for (std::size_t n = 0; n < count; ++n) {
     const Span& span = spans[n];
-    const std::int64_t py = static_cast<std::int64_t>(span.y) * 256 + 128;
-    const std::int64_t px = static_cast<std::int64_t>(span.x_begin) * 256 + 128;
-    hn::Vec<Int64Tag> edge[3];
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t start = t.edge_a[k] * px + t.edge_b[k] * py + t.edge_c[k];
-      edge[k] = hn::Add(hn::Set(di, start), lane_offset[k]);
-    }
+    // WeightPlanes::at: (base + dy (y - y0)) + dx (x - x0), the row's part once.
+    FloatVec row[3];
+    for (int k = 0; k < 3; ++k) row[k] = hn::Set(df, w.row_part(k, span.y));
     std::uint32_t* color_row =
         target.color + static_cast<std::size_t>(span.y) * target.color_row_length;
     float* depth_row = target.depth + static_cast<std::size_t>(span.y) * target.depth_row_length;
 
     for (int x = span.x_begin; x < span.x_end; x += static_cast<int>(lanes)) {
       const FloatMask covered = hn::FirstN(df, static_cast<std::size_t>(span.x_end - x));
-      // weights_at: screen weights in double, rounded to float; perspective weights.
+      const FloatVec offset = hn::Add(hn::Set(df, static_cast<float>(x - w.x0)), lane);
+      // weights_at: screen weights, then q_k = s_k / w_k times 1 / (q_0 + q_1 + q_2).
       FloatVec screen[3], perspective[3];
       for (int k = 0; k < 3; ++k) {
-        screen[k] = hn::DemoteTo(df, hn::Mul(hn::ConvertTo(dd, edge[k]), inv_twice_area));
+        screen[k] = hn::Add(row[k], hn::Mul(dx[k], offset));
         perspective[k] = hn::Mul(screen[k], inv_w[k]);
       }
-      FloatVec sum = zero;
-      for (int k = 0; k < 3; ++k) sum = hn::Add(sum, perspective[k]);
-      for (int k = 0; k < 3; ++k) perspective[k] = hn::Div(perspective[k], sum);
+      const FloatVec inv_sum =
+          hn::Div(one, hn::Add(hn::Add(perspective[0], perspective[1]), perspective[2]));
+      for (int k = 0; k < 3; ++k) perspective[k] = hn::Mul(perspective[k], inv_sum);
 
       FloatMask pass = covered;
       if (state.depth_test) {
-        // fill_triangle's depth, then depth_passes.
+        // fill_triangle's depth, then depth_passes (clamp, quantise, test, write).
         FloatVec z = hn::Add(z0, hn::Mul(screen[1], dz1));
         z = hn::Add(hn::Add(z, hn::Mul(screen[2], dz2)), depth_offset);
         const FloatVec clamped = hn::IfThenElse(hn::IsNaN(z), zero, hn::Min(hn::Max(z, zero), one));
-        const hn::Vec<DoubleTag> steps = hn::Sub(
-            hn::Add(hn::Mul(hn::PromoteTo(dd, clamped), depth_steps), round_shift), round_shift);
-        const FloatVec quantised = hn::DemoteTo(df, hn::Mul(steps, depth_step));
+#if HWY_TARGET == HWY_SCALAR
+        const FloatVec quantised = quantise_depth(df, clamped, state);
+#else
+        const FloatVec quantised =
+            hn::Combine(df, quantise_depth(dh, hn::UpperHalf(dh, clamped), state),
+                        quantise_depth(dh, hn::LowerHalf(dh, clamped), state));
+#endif
         const FloatVec stored = hn::MaskedLoad(covered, df, depth_row + x);
         pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
         if (state.depth_write) hn::BlendedStore(quantised, pass, df, depth_row + x);
@@ -156,7 +154,6 @@ std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Sp
       }
       hn::BlendedStore(packed, write, du, color_row + x);
       passed += hn::CountTrue(df, pass);
-      for (int k = 0; k < 3; ++k) edge[k] = hn::Add(edge[k], edge_step[k]);
     }
   }
   return passed;

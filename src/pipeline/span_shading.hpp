@@ -12,17 +12,14 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 
+#include "raster/triangle_setup.hpp"
 #include "softgl/draw.hpp"
 
 namespace softgl::pipeline {
 
-// What the loop needs of one set-up triangle. Weight k of a pixel is edge function k of it
-// (the edge opposite vertex k) divided by twice the area: edge_a/b/c hold those edges.
+// What the loop needs of one set-up triangle.
 struct SpanTriangle {
-  std::int64_t edge_a[3] = {};  // per 1/256 pixel in x
-  std::int64_t edge_b[3] = {};  // per 1/256 pixel in y
-  std::int64_t edge_c[3] = {};
-  double inv_twice_area = 0.0;
+  raster::WeightPlanes weights;  // the screen weights (triangle_setup.hpp)
   float inv_w[3] = {};
   float z0 = 0.0f, dz1 = 0.0f, dz2 = 0.0f;  // z = z0 + s1 dz1 + s2 dz2, screen weights s
   float depth_offset = 0.0f;                // glPolygonOffset's, or 0

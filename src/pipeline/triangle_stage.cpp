@@ -24,25 +24,18 @@ struct PixelWeights {
   int x = 0, y = 0;  // the pixel
 };
 
-PixelWeights weights_at(const raster::TriangleSetup& t, const raster::EdgeValues& e,
-                        double inv_twice_area) {
+// The weights of pixel (x, y), inside the triangle or not (a 2x2 quad's helper pixels, for
+// the derivatives of texture coordinates): the screen weights from the setup's planes, and
+// the perspective-correct ones q_k / (q_0 + q_1 + q_2), q_k = s_k / w_k, as one reciprocal
+// and three products (the SIMD span loop computes them in the same operations).
+PixelWeights weights_at(const raster::TriangleSetup& t, int x, int y) {
   PixelWeights w;
-  float sum = 0.0f;
   for (int k = 0; k < 3; ++k) {
-    w.screen[k] = static_cast<float>(static_cast<double>(e.w[k]) * inv_twice_area);
+    w.screen[k] = t.weights.at(k, x, y);
     w.perspective[k] = w.screen[k] * t.vertex[k]->inv_w;
-    sum += w.perspective[k];
   }
-  for (int k = 0; k < 3; ++k) w.perspective[k] /= sum;
-  return w;
-}
-
-// The same weights at any pixel centre, inside the triangle or not: what a 2x2 quad's helper
-// pixels see, for the derivatives of texture coordinates.
-PixelWeights weights_at_pixel(const raster::TriangleSetup& t, int x, int y, double inv_twice_area) {
-  const std::int64_t px = raster::pixel_center_fixed(x), py = raster::pixel_center_fixed(y);
-  const raster::EdgeValues e{{t.edge[1].at(px, py), t.edge[2].at(px, py), t.edge[0].at(px, py)}};
-  PixelWeights w = weights_at(t, e, inv_twice_area);
+  const float inv_sum = 1.0f / ((w.perspective[0] + w.perspective[1]) + w.perspective[2]);
+  for (int k = 0; k < 3; ++k) w.perspective[k] *= inv_sum;
   w.x = x;
   w.y = y;
   return w;
@@ -76,13 +69,10 @@ float polygon_offset(const DrawState& state, const raster::TriangleSetup& t) {
 // Rasterizes one set-up triangle; `shade(weights)` returns the fragment's colour.
 template <class Shade>
 void fill_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& shade) {
-  const double inv_twice_area = 1.0 / static_cast<double>(t.twice_area);
   const float depth_offset = ctx.state.polygon_offset_fill ? polygon_offset(ctx.state, t) : 0.0f;
   ++ctx.primitive_stats->triangles_rasterized;
-  auto fragment = [&](int x, int y, const raster::EdgeValues& e) {
-    PixelWeights w = weights_at(t, e, inv_twice_area);
-    w.x = x;
-    w.y = y;
+  auto fragment = [&](int x, int y, const raster::EdgeValues&) {
+    const PixelWeights w = weights_at(t, x, y);
     // z0 + b1 (z1 - z0) + b2 (z2 - z0): a triangle of constant depth gets exactly that depth
     // at every pixel, so coplanar geometry compares equal as it does in a fixed-point buffer.
     const float z0 = t.vertex[0]->z;
@@ -109,13 +99,12 @@ glm::vec2 texcoord_at(const raster::TriangleSetup& t, const PixelWeights& w) {
 // tenth of its pixels.
 float level_of_detail_at(const raster::TriangleSetup& t, const PixelWeights& w,
                          const Texture2D& texture, int framebuffer_height) {
-  const double inv_twice_area = 1.0 / static_cast<double>(t.twice_area);
   const int x0 = w.x & ~1;
   const int y_top = quad_upper_row(w.y, framebuffer_height);
-  const glm::vec2 origin = texcoord_at(t, weights_at_pixel(t, x0, y_top, inv_twice_area));
+  const glm::vec2 origin = texcoord_at(t, weights_at(t, x0, y_top));
   texture::Derivatives d;
-  d.d_dx = texcoord_at(t, weights_at_pixel(t, x0 + 1, y_top, inv_twice_area)) - origin;
-  d.d_dy = texcoord_at(t, weights_at_pixel(t, x0, y_top - 1, inv_twice_area)) - origin;
+  d.d_dx = texcoord_at(t, weights_at(t, x0 + 1, y_top)) - origin;
+  d.d_dy = texcoord_at(t, weights_at(t, x0, y_top - 1)) - origin;
   return texture::level_of_detail(texture, d);
 }
 
@@ -126,15 +115,11 @@ float level_of_detail_at(const raster::TriangleSetup& t, const PixelWeights& w,
 void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t,
                          glm::vec4 Varyings::*colors, const glm::vec4& flat_color) {
   SpanTriangle s;
+  s.weights = t.weights;
   for (int k = 0; k < 3; ++k) {
-    const raster::EdgeFunction& e = t.edge[(k + 1) % 3];  // weight k: the edge opposite k
-    s.edge_a[k] = e.a;
-    s.edge_b[k] = e.b;
-    s.edge_c[k] = e.c;
     s.inv_w[k] = t.vertex[k]->inv_w;
     if (colors != nullptr) s.color[k] = t.vertex[k]->varyings.*colors;
   }
-  s.inv_twice_area = 1.0 / static_cast<double>(t.twice_area);
   s.z0 = t.vertex[0]->z;
   s.dz1 = t.vertex[1]->z - s.z0;
   s.dz2 = t.vertex[2]->z - s.z0;

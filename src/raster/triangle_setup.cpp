@@ -58,7 +58,22 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   out.bounds.x1 = static_cast<int>(std::min<std::int64_t>(x1, clip_rect.x1));
   out.bounds.y0 = static_cast<int>(std::max<std::int64_t>(y0, clip_rect.y0));
   out.bounds.y1 = static_cast<int>(std::min<std::int64_t>(y1, clip_rect.y1));
-  return out.bounds.x0 < out.bounds.x1 && out.bounds.y0 < out.bounds.y1;
+  if (out.bounds.x0 >= out.bounds.x1 || out.bounds.y0 >= out.bounds.y1) return false;
+
+  // The weight planes: the exact edge functions at the first pixel and their steps per pixel,
+  // over twice the area in double, rounded once to float.
+  WeightPlanes& w = out.weights;
+  w.x0 = out.bounds.x0;
+  w.y0 = out.bounds.y0;
+  const double inv_twice_area = 1.0 / static_cast<double>(area);
+  const std::int64_t px = pixel_center_fixed(w.x0), py = pixel_center_fixed(w.y0);
+  for (int k = 0; k < 3; ++k) {
+    const EdgeFunction& e = out.edge[(k + 1) % 3];  // the edge opposite vertex k
+    w.base[k] = static_cast<float>(static_cast<double>(e.at(px, py)) * inv_twice_area);
+    w.dx[k] = static_cast<float>(static_cast<double>(e.a * kSubpixelScale) * inv_twice_area);
+    w.dy[k] = static_cast<float>(static_cast<double>(e.b * kSubpixelScale) * inv_twice_area);
+  }
+  return true;
 }
 
 }  // namespace softgl::raster

@@ -25,6 +25,23 @@ struct EdgeFunction {
   std::int64_t at(std::int64_t px, std::int64_t py) const { return a * px + b * py + c; }
 };
 
+// The screen-space barycentric weights as planes in float (gl-rules "Interpolation"): weight
+// k — the edge function opposite vertex k over twice the area, 1 at vertex k and 0 on the
+// opposite edge — at the centre of pixel (x, y) is
+//   s_k = (base[k] + dy[k] * (y - y0)) + dx[k] * (x - x0),
+// evaluated in that order by every path (the per-fragment one, the SIMD span loop), so that
+// a pixel gets the same weights whichever path, tile or thread draws it. (x0, y0) is the
+// first pixel of the bounding box: offsets from it stay small, and so do the rounding errors.
+struct WeightPlanes {
+  int x0 = 0, y0 = 0;
+  float base[3] = {}, dx[3] = {}, dy[3] = {};
+
+  float row_part(int k, int y) const { return base[k] + dy[k] * static_cast<float>(y - y0); }
+  float at(int k, int x, int y) const {
+    return row_part(k, y) + dx[k] * static_cast<float>(x - x0);
+  }
+};
+
 struct TriangleSetup {
   // In counter-clockwise order; they point at the caller's window vertices, which must
   // outlive the setup (no copy of their varyings per triangle).
@@ -33,6 +50,7 @@ struct TriangleSetup {
   EdgeFunction edge[3];         // edge[i] runs from vertex i to vertex i+1
   std::int64_t twice_area = 0;  // E_0 + E_1 + E_2 at any point, > 0
   PixelRect bounds;             // candidate pixels, already intersected with the clip rect
+  WeightPlanes weights;
 };
 
 // Snaps the triangle, orders it counter-clockwise and builds its edge functions. Returns false
