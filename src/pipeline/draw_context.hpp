@@ -51,6 +51,9 @@ struct DrawContext {
   // The window vertex of every vertex the draw processed, where VertexCodes::windowed says
   // it has one (inside the guard band): made once per vertex, shared by its triangles.
   std::span<const WindowVertex> window_vertices;
+  // Phong shading through the span loop, for the lighting state it covers (pipeline.cpp);
+  // null: shade::shade_phong per fragment.
+  const PhongState* phong = nullptr;
   std::vector<Span> spans;          // scratch: one triangle's runs, reused by every triangle
   std::vector<ClipVertex> clipped;  // scratch for the clipper
   std::array<WindowVertex, 16> clipped_window;  // scratch: a clipped polygon's window vertices

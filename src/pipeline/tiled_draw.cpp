@@ -222,6 +222,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       t.depth_step = ctx.depth_step;
       t.window_vertices = ctx.window_vertices;
       t.fast_spans = ctx.fast_spans;
+      t.phong = ctx.phong;
       t.span_state = ctx.span_state;
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         for (const std::uint32_t i : bins[chunk * tiles + tile]) {

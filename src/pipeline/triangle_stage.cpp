@@ -108,32 +108,32 @@ float level_of_detail_at(const raster::TriangleSetup& t, const PixelWeights& w,
   return texture::level_of_detail(texture, d);
 }
 
-// The fast path of fill_triangle for flat and Gouraud colours (DrawContext::fast_spans): the
-// covered runs of each row through the SIMD span loop, which computes per pixel what
-// fill_triangle, weights_at, process_fragment and pack_rgba8 compute (span_shading.hpp).
-// `colors` are the vertex colours to interpolate, or null for `flat_color` everywhere.
-void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t,
-                         glm::vec4 Varyings::*colors, const glm::vec4& flat_color) {
-  SpanTriangle s;
+// The fast path of fill_triangle (DrawContext::fast_spans, fast_phong): the covered runs of
+// each row through the SIMD span loop (span_shading.hpp), which computes per pixel what
+// fill_triangle, weights_at, process_fragment and pack_rgba8 compute. `s` comes with its
+// shading filled in; the rest is the triangle's. The runs come from the half-space edges, or
+// for Phong under the textbook rasterizer from the scanline fill (the loop's lighting is its
+// own, so both rasterizers shade Phong with it and stay identical).
+void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t, SpanTriangle& s) {
   s.weights = t.weights;
-  for (int k = 0; k < 3; ++k) {
-    s.inv_w[k] = t.vertex[k]->inv_w;
-    if (colors != nullptr) s.color[k] = t.vertex[k]->varyings.*colors;
-  }
+  for (int k = 0; k < 3; ++k) s.inv_w[k] = t.vertex[k]->inv_w;
   s.z0 = t.vertex[0]->z;
   s.dz1 = t.vertex[1]->z - s.z0;
   s.dz2 = t.vertex[2]->z - s.z0;
   s.depth_offset = ctx.state.polygon_offset_fill ? polygon_offset(ctx.state, t) : 0.0f;
-  s.gouraud = colors != nullptr;
-  s.flat_color = pack_rgba8(flat_color);
   ++ctx.primitive_stats->triangles_rasterized;
   std::vector<Span>& spans = ctx.spans;
   spans.clear();
   std::uint64_t fragments = 0;
-  raster::for_each_covered_span(t, ctx.tile_rect, [&](int y, int x_begin, int x_end) {
+  const auto add_span = [&](int y, int x_begin, int x_end) {
     spans.push_back({y, x_begin, x_end});
     fragments += static_cast<std::uint64_t>(x_end - x_begin);
-  });
+  };
+  if (ctx.state.raster == RasterMethod::Scanline) {
+    raster::for_each_covered_span_scanline(t, ctx.tile_rect, ctx.scanline_filler, add_span);
+  } else {
+    raster::for_each_covered_span(t, ctx.tile_rect, add_span);
+  }
   if (spans.empty()) return;
   const SpanTarget target{ctx.target.color_data(),
                           static_cast<std::size_t>(ctx.target.row_length()),
@@ -141,6 +141,34 @@ void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t,
   ctx.stats.fragments_generated += fragments;
   ctx.stats.fragments_passed_depth +=
       shade_spans(ctx.span_state, s, spans.data(), spans.size(), target);
+}
+
+// Flat (`colors` null: `flat_color` everywhere) or Gouraud (`colors` interpolated) spans.
+void fill_colored_spans(DrawContext& ctx, const raster::TriangleSetup& t,
+                        glm::vec4 Varyings::*colors, const glm::vec4& flat_color) {
+  SpanTriangle s;
+  s.shading = colors != nullptr ? SpanShading::Gouraud : SpanShading::Flat;
+  if (colors != nullptr) {
+    for (int k = 0; k < 3; ++k) s.color[k] = t.vertex[k]->varyings.*colors;
+  }
+  s.flat_color = pack_rgba8(flat_color);
+  fill_triangle_spans(ctx, t, s);
+}
+
+// Phong spans: the side lit is the back under two-sided lighting of a back-facing triangle,
+// with its normal flipped (shade::shade_phong).
+void fill_phong_spans(DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing) {
+  SpanTriangle s;
+  s.shading = SpanShading::Phong;
+  for (int k = 0; k < 3; ++k) {
+    s.eye_position[k] = t.vertex[k]->varyings.eye_position;
+    s.eye_normal[k] = t.vertex[k]->varyings.eye_normal;
+  }
+  s.phong = ctx.phong;
+  const bool back = !front_facing && ctx.state.light.two_sided;
+  s.side = back ? 1 : 0;
+  s.flip_normal = back;
+  fill_triangle_spans(ctx, t, s);
 }
 
 // Fills with `shade(weights)`, then texturing (sections 3.8, 3.13) and fog (section 3.10: the
@@ -170,12 +198,16 @@ void fill_finished_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Sh
 void fill_shaded_triangle(DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing,
                           const glm::vec4& flat_color) {
   const DrawState& state = ctx.state;
+  if (ctx.phong != nullptr && state.shading == ShadingModel::Phong) {
+    fill_phong_spans(ctx, t, front_facing);
+    return;
+  }
   if (ctx.fast_spans && state.shading != ShadingModel::Phong) {
-    fill_triangle_spans(ctx, t,
-                        state.shading == ShadingModel::Gouraud
-                            ? (front_facing ? &Varyings::front_color : &Varyings::back_color)
-                            : nullptr,
-                        flat_color);
+    fill_colored_spans(ctx, t,
+                       state.shading == ShadingModel::Gouraud
+                           ? (front_facing ? &Varyings::front_color : &Varyings::back_color)
+                           : nullptr,
+                       flat_color);
     return;
   }
   switch (state.shading) {
@@ -288,7 +320,7 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
       continue;
     }
     if (culled && ctx.fast_spans) {
-      fill_triangle_spans(ctx, setup, nullptr, *ctx.state.show_culled_as);
+      fill_colored_spans(ctx, setup, nullptr, *ctx.state.show_culled_as);
     } else if (culled) {
       fill_triangle(ctx, setup, [&](const PixelWeights&) { return *ctx.state.show_culled_as; });
     } else {

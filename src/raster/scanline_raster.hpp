@@ -27,4 +27,14 @@ void for_each_covered_pixel_scanline(const TriangleSetup& t, const PixelRect& re
       });
 }
 
+// The runs themselves, span(y, x_begin, x_end), as the fill finds them.
+template <class Span>
+void for_each_covered_span_scanline(const TriangleSetup& t, const PixelRect& region,
+                                    textbook::ScanlineFiller& filler, Span&& span) {
+  const PixelRect r = intersect(t.bounds, region);
+  if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
+  const textbook::FixedPoint contour[3] = {{t.x[0], t.y[0]}, {t.x[1], t.y[1]}, {t.x[2], t.y[2]}};
+  filler.fill(contour, kHalfPixel, textbook::ScanRect{r.x0, r.y0, r.x1, r.y1}, span);
+}
+
 }  // namespace softgl::raster
