@@ -1,0 +1,121 @@
+// The SIMD span loop (src/pipeline/span_shading.cpp) against the per-fragment path: the same
+// random scenes drawn twice, once as the loop takes them and once with the alpha test on and
+// set to GL_ALWAYS, which passes every fragment but sends the draw down the per-fragment path.
+// Flat and Gouraud must give the same bytes (the loop repeats the path's arithmetic); Phong,
+// whose highlight the loop computes with its own exp and log, within 1/255, with the same
+// depth buffer and the same fragments.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <random>
+
+#include "draw_helpers.hpp"
+
+namespace softgl {
+namespace {
+
+struct Scene {
+  DrawState state;
+  test::Vertices vertices;
+};
+
+Scene random_lit_scene(std::uint32_t seed, ShadingModel shading) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), wide(-1.2f, 1.2f);
+  Scene s;
+  s.state.viewport = {0, 0, 173, 131};
+  s.state.projection = glm::mat4(0.0f);  // a frustum: perspective-correct weights matter
+  s.state.projection[0][0] = s.state.projection[1][1] = 1.6f;
+  s.state.projection[2][2] = -1.2f;
+  s.state.projection[2][3] = -1.0f;
+  s.state.projection[3][2] = -0.4f;
+  s.state.modelview[3] = glm::vec4(0.0f, 0.0f, -2.5f, 1.0f);
+  s.state.shading = shading;
+  s.state.depth_test = true;
+  s.state.depth_func = seed % 3 == 0 ? DepthFunc::LessEqual : DepthFunc::Less;
+  s.state.lighting = true;
+  s.state.polygon_offset_fill = seed % 4 == 1;
+  s.state.polygon_offset_factor = 1.5f;
+  s.state.polygon_offset_units = 2.0f;
+  if (seed % 5 == 2) s.state.color_mask = glm::bvec4(true, false, true, true);
+  LightingState& light = s.state.light;
+  light.local_viewer = seed % 2 == 0;
+  light.two_sided = seed % 3 == 1;
+  light.front.specular = glm::vec4(0.9f, 0.8f, 0.7f, 1.0f);
+  light.front.shininess = seed % 7 == 0 ? 0.0f : 1.0f + 127.0f * unit(rng);
+  light.back.diffuse = glm::vec4(0.2f, 0.7f, 0.3f, 0.6f);
+  light.back.specular = glm::vec4(0.5f);
+  light.back.shininess = 12.0f;
+  const int lights = 1 + static_cast<int>(seed % 3);
+  for (int i = 0; i < lights; ++i) {
+    Light& l = light.lights[static_cast<std::size_t>(i * 2)];  // not only the first ones
+    l.enabled = true;
+    l.position = glm::vec4(wide(rng), wide(rng), unit(rng) * 2.0f, i % 2 == 0 ? 1.0f : 0.0f);
+    l.diffuse = glm::vec4(unit(rng), unit(rng), unit(rng), 1.0f);
+    l.ambient = glm::vec4(0.1f);
+    l.linear_attenuation = 0.3f * unit(rng);
+    l.quadratic_attenuation = 0.2f * unit(rng);
+  }
+  for (int i = 0; i < 90; ++i) {
+    s.vertices.positions.emplace_back(wide(rng), wide(rng), wide(rng), 1.0f);
+    s.vertices.colors.emplace_back(unit(rng), unit(rng), unit(rng), unit(rng));
+    s.vertices.normals.push_back(glm::normalize(glm::vec3(wide(rng), wide(rng), 1.0f)));
+  }
+  return s;
+}
+
+Framebuffer draw_scene(const DrawState& state, const test::Vertices& v, DrawStats& stats) {
+  Framebuffer fb(state.viewport.width, state.viewport.height);
+  fb.clear_color({0.1f, 0.2f, 0.3f, 1.0f});
+  fb.clear_depth(1.0f);
+  for (int pass = 0; pass < 2; ++pass) {  // the second pass meets the first's depths
+    stats += test::draw_vertices(fb, state, PrimitiveType::Triangles, v);
+  }
+  return fb;
+}
+
+int largest_channel_difference(std::uint32_t a, std::uint32_t b) {
+  int largest = 0;
+  for (int c = 0; c < 4; ++c) {
+    largest = std::max(largest, std::abs(int((a >> (8 * c)) & 0xFF) - int((b >> (8 * c)) & 0xFF)));
+  }
+  return largest;
+}
+
+TEST(SpanShading, MatchesThePerFragmentPath) {
+  for (const ShadingModel shading :
+       {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+    std::size_t pixels_compared = 0;
+    int largest = 0;
+    for (std::uint32_t seed = 0; seed < 24; ++seed) {
+      SCOPED_TRACE(seed);
+      const Scene scene = random_lit_scene(seed, shading);
+      DrawState per_fragment = scene.state;
+      per_fragment.alpha_test = true;  // GL_ALWAYS: every fragment passes, per fragment
+      per_fragment.alpha_func = DepthFunc::Always;
+      DrawStats fast_stats, slow_stats;
+      const Framebuffer fast = draw_scene(scene.state, scene.vertices, fast_stats);
+      const Framebuffer slow = draw_scene(per_fragment, scene.vertices, slow_stats);
+      ASSERT_GT(fast_stats.fragments_generated, 0u);
+      EXPECT_EQ(fast_stats.fragments_generated, slow_stats.fragments_generated);
+      EXPECT_EQ(fast_stats.fragments_passed_depth, slow_stats.fragments_passed_depth);
+      const std::size_t n = std::size_t(fast.width()) * std::size_t(fast.height());
+      EXPECT_EQ(std::memcmp(fast.depth_data(), slow.depth_data(), n * sizeof(float)), 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        largest = std::max(largest,
+                           largest_channel_difference(fast.color_data()[i], slow.color_data()[i]));
+        pixels_compared += fast.color_data()[i] != 0;
+      }
+    }
+    EXPECT_GT(pixels_compared, 100000u);
+    if (shading == ShadingModel::Phong) {
+      EXPECT_LE(largest, 1) << "Phong";
+    } else {
+      EXPECT_EQ(largest, 0) << (shading == ShadingModel::Flat ? "flat" : "Gouraud");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace softgl
