@@ -60,17 +60,35 @@ bool fetch_array_vertex(const Context& c, std::size_t index, ArrayVertex& out) {
   return true;
 }
 
-bool gather_arrays(const Context& c, std::span<const std::size_t> indices, VertexBatch& batch) {
+namespace {
+
+// Appends the vertices of the array elements `element(0) ... element(count - 1)` to `batch`.
+template <class Element>
+bool gather(const Context& c, std::size_t count, Element&& element, VertexBatch& batch) {
   if (!c.vertex_array.enabled) return true;  // section 2.8: without positions nothing is drawn
   ArrayVertex v;
-  for (const std::size_t i : indices) {
-    if (!fetch_array_vertex(c, i, v)) return false;
+  for (std::size_t n = 0; n < count; ++n) {
+    if (!fetch_array_vertex(c, element(n), v)) return false;
     batch.positions.push_back(*v.position);
     batch.normals.push_back(v.normal.value_or(c.current_normal));
     batch.colors.push_back(v.color.value_or(c.current_color));
     batch.texcoords.push_back(v.texcoord.value_or(c.current_texcoord));
   }
   return true;
+}
+
+// The elements first ... first + count - 1, without a list of them (a mesh's range can hold
+// millions: a list would be allocated, and faulted in, every frame).
+bool gather_range(const Context& c, std::size_t first, std::size_t count, VertexBatch& batch) {
+  return gather(
+      c, count, [first](std::size_t n) { return first + n; }, batch);
+}
+
+}  // namespace
+
+bool gather_arrays(const Context& c, std::span<const std::size_t> indices, VertexBatch& batch) {
+  return gather(
+      c, indices.size(), [indices](std::size_t n) { return indices[n]; }, batch);
 }
 
 std::size_t elements_in_buffers(const Context& c) {
@@ -94,13 +112,11 @@ bool gather_elements(const Context& c, std::span<const std::size_t> elements, Ve
   const std::size_t range = *hi - *lo + 1;
   bool in_order = range == elements.size();
   for (std::size_t i = 0; in_order && i < elements.size(); ++i) in_order = elements[i] == *lo + i;
-  if (in_order) return gather_arrays(c, elements, batch);  // glDrawArrays: no indices needed
+  if (in_order) return gather_range(c, *lo, range, batch);  // glDrawArrays: no indices needed
   if (range > 2 * elements.size() + 1024 || range > UINT32_MAX) {
     return gather_arrays(c, elements, batch);  // sparse: fetch only what is drawn
   }
-  std::vector<std::size_t> all(range);
-  for (std::size_t i = 0; i < range; ++i) all[i] = *lo + i;
-  if (!gather_arrays(c, all, batch)) return false;
+  if (!gather_range(c, *lo, range, batch)) return false;
   batch.indices.reserve(elements.size());
   for (const std::size_t e : elements) batch.indices.push_back(static_cast<std::uint32_t>(e - *lo));
   return true;

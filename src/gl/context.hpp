@@ -123,6 +123,8 @@ class Context {
   PrimitiveType begin_mode = PrimitiveType::Points;
   VertexBatch immediate;
   VertexBatch array_batch;  // the vertices of a vertex-array draw not recorded into a list
+  // The element list of a glDrawArrays/glDrawElements, reused from draw to draw.
+  std::vector<std::size_t> element_scratch;
   glm::vec4 current_color{1.0f};
   glm::vec3 current_normal{0.0f, 0.0f, 1.0f};
   glm::vec4 current_texcoord{0.0f, 0.0f, 0.0f, 1.0f};

@@ -71,7 +71,8 @@ bool reads_mapped_buffer(const Context& c) {
 }
 
 // Reads `indices` from the arrays now and draws them when the command executes.
-void draw_elements_now(Context& c, GLenum error, GLenum mode, std::vector<std::size_t> indices) {
+void draw_elements_now(Context& c, GLenum error, GLenum mode,
+                       std::span<const std::size_t> indices) {
   if (error == GL_NO_ERROR && reads_mapped_buffer(c)) error = GL_INVALID_OPERATION;
   // A draw recorded into a display list keeps its vertices (section 5.4: arrays are read at
   // compile time); one executed at once reuses the context's batch, so that drawing a mesh
@@ -138,9 +139,10 @@ void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   const bool fits =
       error == GL_NO_ERROR && c->vertex_array.enabled &&
       static_cast<std::size_t>(first) + static_cast<std::size_t>(count) <= elements_in_buffers(*c);
-  std::vector<std::size_t> indices(fits ? static_cast<std::size_t>(count) : 0);
+  std::vector<std::size_t>& indices = c->element_scratch;
+  indices.resize(fits ? static_cast<std::size_t>(count) : 0);
   std::iota(indices.begin(), indices.end(), static_cast<std::size_t>(first < 0 ? 0 : first));
-  draw_elements_now(*c, error, mode, std::move(indices));
+  draw_elements_now(*c, error, mode, indices);
 }
 
 namespace {
@@ -155,7 +157,8 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
     error = GL_INVALID_ENUM;
   else if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
     error = GL_INVALID_ENUM;
-  std::vector<std::size_t> list;
+  std::vector<std::size_t>& list = c->element_scratch;
+  list.clear();
   if (error == GL_NO_ERROR) {
     // Section 2.9.2: with an element array buffer bound, `indices` is an offset into it.
     const void* base = indices;
@@ -176,7 +179,7 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
       }
     }
   }
-  draw_elements_now(*c, error, mode, std::move(list));
+  draw_elements_now(*c, error, mode, list);
 }
 
 }  // namespace
