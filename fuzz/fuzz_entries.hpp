@@ -37,9 +37,23 @@ inline constexpr std::array<const char*, 7> kModelExtensions = {".obj", ".stl", 
 
 enum class ImportOutcome { Rejected, Rendered };
 
+// Where Assimp runs: in this process (a crash inside Assimp is a crash of the caller, and
+// libFuzzer sees the coverage of softgl's conversion code), or in a child process as the
+// `softgl` commands run it (ImportOptions::isolate: a crash of Assimp is an Error; libFuzzer
+// sees only the parent's code, the pre-screen and the render).
+enum class ImportMode { InProcess, Isolated };
+
+// With ImportMode::Isolated, below libFuzzer's -timeout (10 s in `make fuzz`), so that a hang
+// inside Assimp is an answer rather than a finding.
+inline constexpr double kIsolatedImportTimeLimitSeconds = 5.0;
+
 struct ImportResult {
   ImportOutcome outcome = ImportOutcome::Rejected;
   std::string message;  // the softgl::Error's message when rejected
+  // Isolated only: the child importer crashed, failed, timed out or answered garbage (the
+  // messages of src/scene/isolated_import.cpp, which all start "cannot load model '<path>':
+  // the importer "; messages that merely quote such words from the file do not count).
+  bool importer_died = false;
 };
 
 // One folder per process: libFuzzer's -fork/-jobs workers and parallel CTest runs must not
@@ -51,7 +65,8 @@ inline std::filesystem::path scratch_dir() {
   return dir;
 }
 
-inline ImportResult run_model_import(const std::uint8_t* data, std::size_t size) {
+inline ImportResult run_model_import(const std::uint8_t* data, std::size_t size,
+                                     ImportMode mode = ImportMode::InProcess) {
   ImportResult result;
   if (size == 0) return result;
   const char* extension = kModelExtensions[data[0] % kModelExtensions.size()];
@@ -62,7 +77,10 @@ inline ImportResult run_model_import(const std::uint8_t* data, std::size_t size)
   }
   try {
     Scene scene;
-    scene.model = load_model(path);
+    ImportOptions import;
+    import.isolate = mode == ImportMode::Isolated;
+    import.time_limit_seconds = import.isolate ? kIsolatedImportTimeLimitSeconds : 0.0;
+    scene.model = load_model(path, import);
     RenderOptions options;
     options.width = 32;
     options.height = 24;
@@ -73,6 +91,9 @@ inline ImportResult run_model_import(const std::uint8_t* data, std::size_t size)
     result.outcome = ImportOutcome::Rendered;
   } catch (const Error& error) {
     result.message = error.what();
+    const std::string died = "cannot load model '" + path.string() + "': the importer ";
+    result.importer_died =
+        mode == ImportMode::Isolated && result.message.compare(0, died.size(), died) == 0;
   }
   std::error_code ignored;
   std::filesystem::remove(path, ignored);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "render_options.hpp"
 #include "softgl/mesh.hpp"
 
 namespace softgl::cli {
@@ -16,8 +17,8 @@ void print_vec3(const char* label, const glm::vec3& v) {
               static_cast<double>(v.z));
 }
 
-int run_info(const std::string& path) {
-  const Model model = load_model(path);
+int run_info(const std::string& path, const ImportArguments& import) {
+  const Model model = load_model(path, import_options(import));
   for (const std::string& warning : model.warnings)
     std::cerr << "softgl: warning: " << warning << "\n";
   const Bounds b = model.bounds();
@@ -42,10 +43,12 @@ int run_info(const std::string& path) {
 
 Command add_info_command(CLI::App& parent) {
   auto model = std::make_shared<std::string>();
+  auto import = std::make_shared<ImportArguments>();
   CLI::App* cmd = parent.add_subcommand(
       "info", "Describe a model file: vertices, triangles, bounds, materials");
   cmd->add_option("model", *model, "Model file")->required();
-  return {cmd, [model] { return run_info(*model); }};
+  add_import_options(*cmd, *import);
+  return {cmd, [model, import] { return run_info(*model, *import); }};
 }
 
 }  // namespace softgl::cli

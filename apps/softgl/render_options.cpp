@@ -8,6 +8,25 @@
 
 namespace softgl::cli {
 
+void add_import_options(CLI::App& cmd, ImportArguments& args) {
+  cmd.add_option("--import-time-limit", args.time_limit_seconds,
+                 "Seconds the model importer may take before it is stopped (0: no limit)")
+      ->capture_default_str();
+  cmd.add_flag("--no-isolate", args.no_isolate,
+               "Import the model in this process, not in a child process (for debugging: a "
+               "crash of the importer then ends softgl, and the limit does not apply)");
+}
+
+ImportOptions import_options(const ImportArguments& args) {
+  if (!(args.time_limit_seconds >= 0.0 && args.time_limit_seconds <= 1e6)) {
+    throw Error("--import-time-limit: must be 0 (no limit) or a number of seconds up to 1e6");
+  }
+  ImportOptions import;
+  import.isolate = !args.no_isolate;
+  import.time_limit_seconds = args.time_limit_seconds;
+  return import;
+}
+
 void add_scene_options(CLI::App& cmd, SceneArguments& args, const std::string& size_help) {
   cmd.add_option("model", args.model,
                  "Model file (OBJ, STL, PLY, glTF/GLB, 3DS, ...); none: built-in scene");
@@ -50,6 +69,7 @@ void add_scene_options(CLI::App& cmd, SceneArguments& args, const std::string& s
   cmd.add_option("--term", args.term,
                  "Lighting term drawn: all | ambient (emission + ambient) | diffuse | specular")
       ->capture_default_str();
+  add_import_options(cmd, args.import);
 }
 
 namespace {
@@ -85,7 +105,7 @@ PreparedScene prepare_scene(const SceneArguments& args) {
   options.textures = !args.no_textures;
   if (!args.ambient.empty())
     options.ambient_light = glm::vec3(parse_color(args.ambient, "--ambient"));
-  ImportOptions import;
+  ImportOptions import = import_options(args.import);
   import.crease_angle_degrees = check_crease_angle(args.crease_angle);
   if (!(args.fov > 0.0f && args.fov < 180.0f)) {
     throw Error("--fov: must be between 0 and 180 degrees");

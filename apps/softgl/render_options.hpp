@@ -6,11 +6,26 @@
 #include <string>
 #include <vector>
 
+#include "softgl/mesh.hpp"
 #include "softgl/pipeline.hpp"
 #include "softgl/render.hpp"
 #include "softgl/scene.hpp"
 
 namespace softgl::cli {
+
+// How the commands that read a model file import it: Assimp in a child process, so that a
+// crash or hang of Assimp on a hostile file is one error line and exit code 1
+// (ImportOptions::isolate, docs/ROBUSTNESS.md).
+struct ImportArguments {
+  double time_limit_seconds = 60.0;  // 0: none
+  bool no_isolate = false;           // for debugging Assimp in this process
+};
+
+// Adds --import-time-limit and --no-isolate to `command`.
+void add_import_options(CLI::App& command, ImportArguments& args);
+
+// The ImportOptions those arguments ask for; softgl::Error naming the option for a bad value.
+ImportOptions import_options(const ImportArguments& args);
 
 struct SceneArguments {
   std::string model;
@@ -28,6 +43,7 @@ struct SceneArguments {
   int threads = hardware_thread_count();
   bool no_textures = false;
   std::string ambient;  // empty: no global ambient light
+  ImportArguments import;
 };
 
 // Adds the model argument and the shared options to `command`; `size_help` says what --size

@@ -58,11 +58,27 @@ struct ImportOptions {
   // Faces meeting at a vertex at more than this angle keep separate normals when smooth
   // normals are computed (180: always average, the text's Gouraud slide).
   float crease_angle_degrees = 180.0f;
+
+  // Run Assimp in a child process (POSIX fork and a pipe; Linux only), so that a crash, an
+  // abort or a hang inside one of its readers, which hostile files still cause in Assimp
+  // 5.2.5 (docs/ROBUSTNESS.md), becomes a softgl::Error instead of ending the program: "the
+  // importer crashed (SIGSEGV) while reading it". The Model is the same as without it; it
+  // costs a fork and a copy of the model through the pipe. Off by default: a library that
+  // forks inside its caller's program is a surprise (the child is a copy of the whole
+  // process, its threads aside; it only imports and leaves with _exit, running none of the
+  // caller's code). The `softgl` commands turn it on. The child's stdout and stderr go to
+  // /dev/null.
+  bool isolate = false;
+  // With isolate: how long the child may take, in seconds, before it is killed (SIGKILL) and
+  // load_model throws "the importer took longer than N s; stopped". 0: no limit. Ignored
+  // without isolate (a hang in this process cannot be stopped).
+  double time_limit_seconds = 0.0;
 };
 
 // Reads OBJ, STL, PLY, glTF 2.0, 3DS and every other format Assimp knows. Node transforms are
 // applied; points and lines in the file are dropped. Throws softgl::Error naming the file and
-// the problem when it cannot be read or holds no triangles.
+// the problem when it cannot be read or holds no triangles (and, with options.isolate, when
+// the importer crashes or runs out of time).
 Model load_model(const std::filesystem::path& path, const ImportOptions& options = {});
 
 // The text's Gouraud slide (48): a vertex normal is the normalised sum of the normals of the

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "scene/declared_counts.hpp"
+#include "scene/isolated_import.hpp"
 #include "scene/material_import.hpp"
 #include "scene/mesh_cleanup.hpp"
 #include "scene/normals.hpp"
@@ -191,8 +192,7 @@ std::size_t drop_empty_faces(aiScene& scene) {
 
 }  // namespace
 
-Model load_model(const std::filesystem::path& path, const ImportOptions& options) {
-  check_model_file(path);
+Model scene::read_with_assimp(const std::filesystem::path& path, const ImportOptions& options) {
   Assimp::Importer importer;
   // Read and validate first, repair what would abort Assimp's post-processing, then run it.
   const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
@@ -228,6 +228,13 @@ Model load_model(const std::filesystem::path& path, const ImportOptions& options
     throw Error("cannot load model " + quoted(path) + ": " + why);
   }
   return model;
+}
+
+Model load_model(const std::filesystem::path& path, const ImportOptions& options) {
+  // The pre-screen runs here in either case: its answers are cheap and need no isolation.
+  check_model_file(path);
+  return options.isolate ? scene::read_in_child(path, options)
+                         : scene::read_with_assimp(path, options);
 }
 
 }  // namespace softgl
