@@ -5,9 +5,10 @@
  * varying alpha; BLEND of a luminance texture with an environment colour; REPLACE with
  * LINEAR_MIPMAP_NEAREST; NEAREST_MIPMAP_LINEAR of GL_GENERATE_MIPMAP levels; MIRRORED_REPEAT
  * under a rotated texture matrix; flat shading with MODULATE and a luminance-alpha texture
- * under blending. */
+ * under blending; then NEAREST_MIPMAP_NEAREST, GL_CLAMP with a border colour, ADD, and
+ * CLAMP_TO_EDGE under a texture matrix that stretches the texture past its edges. */
 #define W 256
-#define H 128
+#define H 192
 #include <math.h>
 
 #include "common.h"
@@ -179,5 +180,35 @@ int main(int argc, char** argv) {
   glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &v);
   log_int("luminance alpha internal format", v);
   log_error("luminance alpha");
+
+  /* Third row. Texture 2 (levels of distinct colours): NEAREST_MIPMAP_NEAREST, MODULATE. */
+  glBindTexture(GL_TEXTURE_2D, textures[2]);
+  parameters(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST, GL_REPEAT);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  cell(8);
+  sphere(32, 16);
+  /* Texture 0: GL_CLAMP with a border colour, coordinates -0.5 .. 1.5 by the texture matrix. */
+  glBindTexture(GL_TEXTURE_2D, textures[0]);
+  parameters(GL_LINEAR, GL_LINEAR, GL_CLAMP);
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, env_color);
+  glMatrixMode(GL_TEXTURE);
+  glTranslatef(-0.5f, -0.5f, 0.0f);
+  glScalef(2.0f, 2.0f, 1.0f);
+  glMatrixMode(GL_MODELVIEW);
+  cell(9);
+  sphere(32, 16);
+  /* The same coordinates, CLAMP_TO_EDGE and trilinear. */
+  parameters(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE);
+  cell(10);
+  sphere(32, 16);
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  /* Texture 1 (luminance): ADD, the texel added to the lit colour. */
+  glBindTexture(GL_TEXTURE_2D, textures[1]);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
+  cell(11);
+  sphere(32, 16);
+  log_error("third row");
   return end_program();
 }
