@@ -122,6 +122,64 @@ bool gather_elements(const Context& c, std::span<const std::size_t> elements, Ve
   return true;
 }
 
+namespace {
+
+// A view of array `a` from element `first` on, `count` elements; false when it does not hold
+// aligned floats (the others are converted by gather_* instead).
+bool view_of(const Context& c, const ClientArray& a, std::size_t first, std::size_t count,
+             AttributeArray& out) {
+  if (a.type != GL_FLOAT) return false;
+  std::size_t available = 0;
+  const std::byte* base = c.array_data(a, available);
+  const std::size_t element = static_cast<std::size_t>(a.size) * sizeof(float);
+  const std::size_t stride = a.stride ? static_cast<std::size_t>(a.stride) : element;
+  if (base == nullptr || stride % alignof(float) != 0 ||
+      reinterpret_cast<std::uintptr_t>(base) % alignof(float) != 0) {
+    return false;
+  }
+  out = {reinterpret_cast<const float*>(base + first * stride), a.size, stride, count};
+  return true;
+}
+
+}  // namespace
+
+bool direct_arrays(const Context& c, std::span<const std::size_t> elements,
+                   std::vector<std::uint32_t>& indices, DirectArrays& out) {
+  out = DirectArrays{};
+  out.stream.current_normal = c.current_normal;
+  out.stream.current_color = c.current_color;
+  out.stream.current_texcoord = c.current_texcoord;
+  if (!c.vertex_array.enabled || elements.empty()) {
+    out.draws_nothing = true;  // section 2.8: without positions nothing is drawn
+    return true;
+  }
+  const auto [lo, hi] = std::minmax_element(elements.begin(), elements.end());
+  const std::size_t range = *hi - *lo + 1;
+  if (range > 2 * elements.size() + 1024 || range > UINT32_MAX) return false;  // sparse
+  if (*hi >= elements_in_buffers(c)) {  // as gather_*: an element the buffers lack
+    out.draws_nothing = true;
+    return true;
+  }
+  VertexStream& s = out.stream;
+  if (!view_of(c, c.vertex_array, *lo, range, s.positions)) return false;
+  if (c.normal_array.enabled && !view_of(c, c.normal_array, *lo, range, s.normals)) return false;
+  if (c.color_array.enabled && !view_of(c, c.color_array, *lo, range, s.colors)) return false;
+  if (c.texcoord_array.enabled && !view_of(c, c.texcoord_array, *lo, range, s.texcoords)) {
+    return false;
+  }
+  bool in_order = range == elements.size();
+  for (std::size_t i = 0; in_order && i < elements.size(); ++i) in_order = elements[i] == *lo + i;
+  indices.clear();
+  if (in_order) {
+    s.vertex_count = range;
+  } else {
+    indices.reserve(elements.size());
+    for (const std::size_t e : elements) indices.push_back(static_cast<std::uint32_t>(e - *lo));
+    s.indices = indices;
+  }
+  return true;
+}
+
 bool set_interleaved_arrays(Context& c, GLenum format, GLsizei stride, const void* pointer) {
   // Table 2.5: texcoord size, colour size and type, whether a normal, vertex size, and the
   // offsets pc, pn, pv and the packed size s, in bytes (f = 4, c = 4 bytes of colour).

@@ -32,6 +32,20 @@ bool gather_arrays(const Context& c, std::span<const std::size_t> indices, Verte
 // order without indices. False as above.
 bool gather_elements(const Context& c, std::span<const std::size_t> elements, VertexBatch& batch);
 
+// A draw of float arrays without copying them (the common case: GL_FLOAT arrays in client
+// memory or buffer objects): the pipeline reads the arrays through views, from the smallest
+// element to the largest, with indices relative to the smallest when they are not in order.
+struct DirectArrays {
+  VertexStream stream;         // views of the enabled arrays; current values for the others
+  bool draws_nothing = false;  // an element beyond what a buffer object holds (section 2.9)
+};
+
+// True when every enabled array holds aligned floats and `elements` are dense (their range at
+// most about twice their count): then `out` views the arrays, and `indices` (reused scratch)
+// holds the elements relative to the smallest unless they are in order. False: gather them.
+bool direct_arrays(const Context& c, std::span<const std::size_t> elements,
+                   std::vector<std::uint32_t>& indices, DirectArrays& out);
+
 // Sets the arrays glInterleavedArrays(format) describes (table 2.5); false for an unknown format.
 bool set_interleaved_arrays(Context& c, GLenum format, GLsizei stride, const void* pointer);
 

@@ -114,6 +114,8 @@ class Context {
 
   // Draws `batch` with the current state (submit.cpp).
   void draw_batch(PrimitiveType type, const VertexBatch& batch);
+  // The same for vertices the stream views (direct_arrays); draw_batch builds one too.
+  void draw_stream(PrimitiveType type, const VertexStream& stream);
 
   // --- state, public: the entry points read and write it directly ---
   MatrixStacks matrices;
@@ -125,6 +127,7 @@ class Context {
   VertexBatch array_batch;  // the vertices of a vertex-array draw not recorded into a list
   // The element list of a glDrawArrays/glDrawElements, reused from draw to draw.
   std::vector<std::size_t> element_scratch;
+  std::vector<std::uint32_t> direct_indices;  // direct_arrays' relative indices, reused
   glm::vec4 current_color{1.0f};
   glm::vec3 current_normal{0.0f, 0.0f, 1.0f};
   glm::vec4 current_texcoord{0.0f, 0.0f, 0.0f, 1.0f};

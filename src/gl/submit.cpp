@@ -219,19 +219,26 @@ DrawState make_state(const Context& c, const Framebuffer& target) {
 }  // namespace
 
 void Context::draw_batch(PrimitiveType type, const VertexBatch& batch) {
-  if (!bound() || batch.positions.empty()) return;
+  if (batch.positions.empty()) return;
+  VertexStream stream;
+  const std::size_t n = batch.positions.size();
+  stream.positions = {&batch.positions[0].x, 4, 0, n};
+  stream.normals = {&batch.normals[0].x, 3, 0, n};
+  stream.colors = {&batch.colors[0].x, 4, 0, n};
+  stream.texcoords = {&batch.texcoords[0].x, 4, 0, n};
+  stream.vertex_count = n;
+  stream.indices = batch.indices;
+  draw_stream(type, stream);
+}
+
+void Context::draw_stream(PrimitiveType type, const VertexStream& stream) {
+  if (!bound() || stream.positions.empty()) return;
   if (viewport[2] <= 0 || viewport[3] <= 0) return;
   const DrawState state = make_state(*this, framebuffer());
   DrawCall call;
   call.primitive = type;
   call.state = &state;
-  const std::size_t n = batch.positions.size();
-  call.vertices.positions = {&batch.positions[0].x, 4, 0, n};
-  call.vertices.normals = {&batch.normals[0].x, 3, 0, n};
-  call.vertices.colors = {&batch.colors[0].x, 4, 0, n};
-  call.vertices.texcoords = {&batch.texcoords[0].x, 4, 0, n};
-  call.vertices.vertex_count = n;
-  call.vertices.indices = batch.indices;
+  call.vertices = stream;
   try {
     softgl::draw(call, framebuffer(), nullptr, DrawExecution{thread_count()});
   } catch (const softgl::Error&) {

@@ -74,6 +74,17 @@ bool reads_mapped_buffer(const Context& c) {
 void draw_elements_now(Context& c, GLenum error, GLenum mode,
                        std::span<const std::size_t> indices) {
   if (error == GL_NO_ERROR && reads_mapped_buffer(c)) error = GL_INVALID_OPERATION;
+  // Drawn at once (not into a display list) from float arrays: the pipeline reads the arrays
+  // themselves (direct_arrays), nothing is copied.
+  if (error == GL_NO_ERROR && c.compiling_list == 0 && !c.in_begin_end) {
+    DirectArrays direct;
+    if (direct_arrays(c, indices, c.direct_indices, direct)) {
+      call<kCompiled>([&](Context& ctx) {
+        if (!direct.draws_nothing) ctx.draw_stream(static_cast<PrimitiveType>(mode), direct.stream);
+      });
+      return;
+    }
+  }
   // A draw recorded into a display list keeps its vertices (section 5.4: arrays are read at
   // compile time); one executed at once reuses the context's batch, so that drawing a mesh
   // every frame allocates nothing once warm.
