@@ -13,6 +13,26 @@ inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
   return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
+// The three edge functions at the first pixel centre of `r` (biased by the tie rule: covered
+// is >= 0) and their steps per pixel in x and y, for walking `r` row by row.
+struct EdgeWalk {
+  std::int64_t row[3];
+  std::int64_t step_x[3];
+  std::int64_t step_y[3];
+
+  EdgeWalk(const TriangleSetup& t, const PixelRect& r) {
+    const std::int64_t px0 = pixel_center_fixed(r.x0), py0 = pixel_center_fixed(r.y0);
+    for (int i = 0; i < 3; ++i) {
+      row[i] = t.edge[i].at(px0, py0) + t.edge[i].bias;
+      step_x[i] = t.edge[i].a * kSubpixelScale;
+      step_y[i] = t.edge[i].b * kSubpixelScale;
+    }
+  }
+  void next_row() {
+    for (int i = 0; i < 3; ++i) row[i] += step_y[i];
+  }
+};
+
 // Calls visit(x, y, EdgeValues) for every covered pixel of `t` inside `region`, row by row from
 // the bottom. The edge values are exact, so what a pixel receives does not depend on the
 // region it is visited from (tiles may split a triangle freely).
@@ -20,17 +40,10 @@ template <class Visit>
 void for_each_covered_pixel(const TriangleSetup& t, const PixelRect& region, Visit&& visit) {
   const PixelRect r = intersect(t.bounds, region);
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
-  const std::int64_t px0 = pixel_center_fixed(r.x0);
-  std::int64_t row[3];
-  std::int64_t step_x[3];
-  std::int64_t step_y[3];
-  for (int i = 0; i < 3; ++i) {
-    row[i] = t.edge[i].at(px0, pixel_center_fixed(r.y0)) + t.edge[i].bias;
-    step_x[i] = t.edge[i].a * kSubpixelScale;
-    step_y[i] = t.edge[i].b * kSubpixelScale;
-  }
-  for (int y = r.y0; y < r.y1; ++y) {
-    std::int64_t e0 = row[0], e1 = row[1], e2 = row[2];
+  EdgeWalk walk(t, r);
+  const std::int64_t* step_x = walk.step_x;
+  for (int y = r.y0; y < r.y1; ++y, walk.next_row()) {
+    std::int64_t e0 = walk.row[0], e1 = walk.row[1], e2 = walk.row[2];
     for (int x = r.x0; x < r.x1; ++x) {
       if ((e0 | e1 | e2) >= 0) {  // all three non-negative: the sign bits are all clear
         // Remove the bias again: the weights are the true edge values. Vertex k's weight is
@@ -41,15 +54,9 @@ void for_each_covered_pixel(const TriangleSetup& t, const PixelRect& region, Vis
       e1 += step_x[1];
       e2 += step_x[2];
     }
-    for (int i = 0; i < 3; ++i) row[i] += step_y[i];
   }
 }
 
-// Calls span(y, x_begin, x_end) for every row of `t` inside `region` with covered pixels,
-// bottom to top: exactly the pixels for_each_covered_pixel visits (tested), found per row in
-// integer arithmetic instead of per pixel. A triangle is convex, so the centres of a row that
-// pass all three edge tests form one run: each edge E(x) = E(x0) + step (x - x0) bounds it
-// on one side (step > 0: from the left, step < 0: from the right) or not at all (step = 0).
 // The first k in [0, last + 1] with row + step k >= 0, for step > 0 (last + 1: none). The
 // quotient is estimated in double (a multiply; an integer division per edge and row cost more
 // than the rest of a small triangle's setup) and corrected exactly: once clamped to the row,
@@ -83,15 +90,11 @@ template <class Span>
 void for_each_covered_span(const TriangleSetup& t, const PixelRect& region, Span&& span) {
   const PixelRect r = intersect(t.bounds, region);
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
-  const std::int64_t px0 = pixel_center_fixed(r.x0);
-  std::int64_t row[3];
-  std::int64_t step_x[3];
-  std::int64_t step_y[3];
+  EdgeWalk walk(t, r);
+  const std::int64_t* row = walk.row;
+  const std::int64_t* step_x = walk.step_x;
   double inv_step_x[3];
   for (int i = 0; i < 3; ++i) {
-    row[i] = t.edge[i].at(px0, pixel_center_fixed(r.y0)) + t.edge[i].bias;
-    step_x[i] = t.edge[i].a * kSubpixelScale;
-    step_y[i] = t.edge[i].b * kSubpixelScale;
     inv_step_x[i] = step_x[i] != 0 ? 1.0 / static_cast<double>(step_x[i]) : 0.0;
   }
   const std::int64_t last = r.x1 - 1 - r.x0;  // the last column, counted from r.x0
@@ -109,7 +112,7 @@ void for_each_covered_span(const TriangleSetup& t, const PixelRect& region, Span
     if (first <= final) {
       span(y, r.x0 + static_cast<int>(first), r.x0 + static_cast<int>(final) + 1);
     }
-    for (int i = 0; i < 3; ++i) row[i] += step_y[i];
+    walk.next_row();
   }
 }
 
