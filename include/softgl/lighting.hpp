@@ -59,6 +59,10 @@ struct LightingState {
   bool local_viewer = false;                         // GL_LIGHT_MODEL_LOCAL_VIEWER
   bool two_sided = false;                            // GL_LIGHT_MODEL_TWO_SIDE
   bool color_material = false;                       // glEnable(GL_COLOR_MATERIAL)
+  // GL_LIGHT_MODEL_COLOR_CONTROL = GL_SEPARATE_SPECULAR_COLOR (GL 2.1 section 2.14.1): the
+  // specular term is a secondary colour, added after texturing (section 3.9), so that a
+  // texture does not tint highlights.
+  bool separate_specular = false;
   ColorMaterialMode color_material_mode = ColorMaterialMode::AmbientAndDiffuse;
   SpecularModel specular_model = SpecularModel::BlinnPhong;
   LightingTerm term = LightingTerm::All;  // not GL state: All is what GL computes
@@ -97,6 +101,15 @@ glm::vec3 sum_terms(const LightingTerms& terms, LightingTerm term);
 
 // The lit colour: the sum of the terms state.term selects (all of them by default), clamped
 // to [0, 1] (GL 2.1 section 2.14.1). Alpha is the diffuse material's whatever the term.
+// The lit colour as GL_SEPARATE_SPECULAR_COLOR splits it: the primary colour (emission,
+// ambient, diffuse; the diffuse alpha), clamped, and the secondary (specular), clamped.
+struct SeparateColors {
+  glm::vec4 primary{0.0f};
+  glm::vec3 secondary{0.0f};
+};
+SeparateColors evaluate_lighting_separate(const LightingState& state, const Material& material,
+                                          const SurfacePoint& point);
+
 glm::vec4 evaluate_lighting(const LightingState& state, const Material& material,
                             const SurfacePoint& point);
 

@@ -17,6 +17,10 @@ struct Varyings {
   glm::vec3 eye_position{0.0f};
   glm::vec3 eye_normal{0.0f, 0.0f, 1.0f};
   glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
+  // GL_SEPARATE_SPECULAR_COLOR (Gouraud and flat): the specular parts of the front and back
+  // colours, added after texturing; zero otherwise.
+  glm::vec3 front_secondary{0.0f};
+  glm::vec3 back_secondary{0.0f};
 };
 
 // a + t (b - a) for every varying.
@@ -27,6 +31,8 @@ inline Varyings lerp_varyings(const Varyings& a, const Varyings& b, float t) {
   r.eye_position = a.eye_position + t * (b.eye_position - a.eye_position);
   r.eye_normal = a.eye_normal + t * (b.eye_normal - a.eye_normal);
   r.texcoord = a.texcoord + t * (b.texcoord - a.texcoord);
+  r.front_secondary = a.front_secondary + t * (b.front_secondary - a.front_secondary);
+  r.back_secondary = a.back_secondary + t * (b.back_secondary - a.back_secondary);
   return r;
 }
 

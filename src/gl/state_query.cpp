@@ -159,6 +159,8 @@ bool get_state(const Context& c, GLenum pname, StateValue& out) {
       return b.boolean(c.light.local_viewer);
     case GL_LIGHT_MODEL_TWO_SIDE:
       return b.boolean(c.light.two_sided);
+    case GL_LIGHT_MODEL_COLOR_CONTROL:
+      return b.ints({d(c.light.separate_specular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR)});
     case GL_COLOR_MATERIAL_FACE:
       return b.ints({d(c.color_material_face)});
     case GL_COLOR_MATERIAL_PARAMETER:

@@ -22,15 +22,18 @@ namespace {
 glm::vec4 shade_unfaced(const DrawContext& ctx, const Varyings& v, const Varyings& provoking,
                         bool back_facing, float lambda) {
   glm::vec4 color = v.front_color;
+  glm::vec3 secondary(0.0f);  // GL_SEPARATE_SPECULAR_COLOR's, added after texturing
   switch (ctx.state.shading) {
     case ShadingModel::Flat:
       color = shade::facing_color(provoking, !back_facing);
+      secondary = shade::facing_secondary(provoking, !back_facing);
       break;
     case ShadingModel::Gouraud:
       color = shade::facing_color(v, !back_facing);
+      secondary = shade::facing_secondary(v, !back_facing);
       break;
     case ShadingModel::Phong:
-      color = shade::shade_phong(ctx.state, v, !back_facing);
+      color = shade::shade_phong(ctx.state, v, !back_facing, &secondary);
       break;
   }
   if (const Texture2D* texture = ctx.state.texture.texture) {
@@ -38,6 +41,7 @@ glm::vec4 shade_unfaced(const DrawContext& ctx, const Varyings& v, const Varying
     color = texture::apply_environment(ctx.state.texture, texture->format, color,
                                        texture::sample(*texture, st, lambda));
   }
+  color = shade::add_secondary(ctx.state, color, secondary);
   return shade::apply_fog(ctx.state.fog, color, v.eye_position.z);
 }
 

@@ -187,13 +187,16 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   ctx.fragment_counts = target.fragment_counts();
   ctx.depth_steps = std::ldexp(1.0, std::clamp(state.depth_bits, 1, 24)) - 1.0;
   ctx.depth_step = 1.0 / ctx.depth_steps;
-  ctx.fast_spans = state.raster == RasterMethod::HalfSpace && !state.alpha_test && !state.blend &&
-                   !state.fog.enabled && state.texture.texture == nullptr &&
+  // GL_SEPARATE_SPECULAR_COLOR sums two colours per fragment: the per-fragment path.
+  const bool one_color = !(state.lighting && state.light.separate_specular);
+  ctx.fast_spans = one_color && state.raster == RasterMethod::HalfSpace && !state.alpha_test &&
+                   !state.blend && !state.fog.enabled && state.texture.texture == nullptr &&
                    ctx.fragment_counts == nullptr;
   // Phong through the span loop under either rasterizer: the state the loop covers, and none
   // of the per-fragment operations it leaves out.
-  const bool plain_fragments = !state.alpha_test && !state.blend && !state.fog.enabled &&
-                               state.texture.texture == nullptr && ctx.fragment_counts == nullptr;
+  const bool plain_fragments = one_color && !state.alpha_test && !state.blend &&
+                               !state.fog.enabled && state.texture.texture == nullptr &&
+                               ctx.fragment_counts == nullptr;
   if (plain_fragments && make_phong_state(state, buffers.phong)) ctx.phong = &buffers.phong;
   ctx.span_state = {state.depth_test, state.depth_write, state.depth_func,
                     ctx.depth_steps,  ctx.depth_step,    ctx.write_mask};

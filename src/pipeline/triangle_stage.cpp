@@ -171,12 +171,18 @@ void fill_phong_spans(DrawContext& ctx, const raster::TriangleSetup& t, bool fro
   fill_triangle_spans(ctx, t, s);
 }
 
-// Fills with `shade(weights)`, then texturing (sections 3.8, 3.13) and fog (section 3.10: the
-// eye depth interpolated perspective-correctly like any varying), each when it is on.
-template <class Shade>
-void fill_finished_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& shade) {
+// Fills with `shade(weights)`, then texturing (sections 3.8, 3.13), the secondary colour
+// `secondary(weights)` of GL_SEPARATE_SPECULAR_COLOR (section 3.9; called after shade) and
+// fog (section 3.10: the eye depth interpolated perspective-correctly like any varying), each
+// when it is on.
+template <class Shade, class Secondary>
+void fill_finished_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Shade&& shade,
+                            Secondary&& secondary) {
   const TextureState& tex = ctx.state.texture;
-  if (!ctx.state.fog.enabled && tex.texture == nullptr) return fill_triangle(ctx, t, shade);
+  const bool separate = ctx.state.lighting && ctx.state.light.separate_specular;
+  if (!ctx.state.fog.enabled && tex.texture == nullptr && !separate) {
+    return fill_triangle(ctx, t, shade);
+  }
   // The level of detail matters only when minification and magnification differ.
   const bool needs_lod =
       tex.texture != nullptr &&
@@ -189,6 +195,7 @@ void fill_finished_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Sh
       const glm::vec4 texel = texture::sample(*tex.texture, texcoord_at(t, w), lambda);
       color = texture::apply_environment(tex, tex.texture->format, color, texel);
     }
+    if (separate) color = shade::add_secondary(ctx.state, color, secondary(w));
     if (!ctx.state.fog.enabled) return color;
     const float eye_z = interpolate(t, w.perspective, &Varyings::eye_position).z;
     return shade::apply_fog(ctx.state.fog, color, eye_z);
@@ -196,7 +203,7 @@ void fill_finished_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Sh
 }
 
 void fill_shaded_triangle(DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing,
-                          const glm::vec4& flat_color) {
+                          const glm::vec4& flat_color, const glm::vec3& flat_secondary) {
   const DrawState& state = ctx.state;
   if (ctx.phong != nullptr && state.shading == ShadingModel::Phong) {
     fill_phong_spans(ctx, t, front_facing);
@@ -212,23 +219,32 @@ void fill_shaded_triangle(DrawContext& ctx, const raster::TriangleSetup& t, bool
   }
   switch (state.shading) {
     case ShadingModel::Flat:
-      fill_finished_triangle(ctx, t, [&](const PixelWeights&) { return flat_color; });
+      fill_finished_triangle(
+          ctx, t, [&](const PixelWeights&) { return flat_color; },
+          [&](const PixelWeights&) { return flat_secondary; });
       return;
     case ShadingModel::Gouraud: {
       auto color = front_facing ? &Varyings::front_color : &Varyings::back_color;
+      auto secondary = front_facing ? &Varyings::front_secondary : &Varyings::back_secondary;
       fill_finished_triangle(
-          ctx, t, [&](const PixelWeights& w) { return interpolate(t, w.perspective, color); });
+          ctx, t, [&](const PixelWeights& w) { return interpolate(t, w.perspective, color); },
+          [&](const PixelWeights& w) { return interpolate(t, w.perspective, secondary); });
       return;
     }
-    case ShadingModel::Phong:
-      fill_finished_triangle(ctx, t, [&](const PixelWeights& w) {
-        Varyings v;
-        v.front_color = interpolate(t, w.perspective, &Varyings::front_color);
-        v.eye_position = interpolate(t, w.perspective, &Varyings::eye_position);
-        v.eye_normal = interpolate(t, w.perspective, &Varyings::eye_normal);
-        return shade::shade_phong(state, v, front_facing);
-      });
+    case ShadingModel::Phong: {
+      glm::vec3 phong_secondary(0.0f);  // the fragment's, set by shade before it is read
+      fill_finished_triangle(
+          ctx, t,
+          [&](const PixelWeights& w) {
+            Varyings v;
+            v.front_color = interpolate(t, w.perspective, &Varyings::front_color);
+            v.eye_position = interpolate(t, w.perspective, &Varyings::eye_position);
+            v.eye_normal = interpolate(t, w.perspective, &Varyings::eye_normal);
+            return shade::shade_phong(state, v, front_facing, &phong_secondary);
+          },
+          [&](const PixelWeights&) { return phong_secondary; });
       return;
+    }
   }
 }
 
@@ -324,9 +340,9 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
     } else if (culled) {
       fill_triangle(ctx, setup, [&](const PixelWeights&) { return *ctx.state.show_culled_as; });
     } else {
-      fill_shaded_triangle(
-          ctx, setup, front_facing,
-          shade::facing_color(vertices[primitive.provoking].varyings, front_facing));
+      const Varyings& provoking = vertices[primitive.provoking].varyings;
+      fill_shaded_triangle(ctx, setup, front_facing, shade::facing_color(provoking, front_facing),
+                           shade::facing_secondary(provoking, front_facing));
     }
   }
 }

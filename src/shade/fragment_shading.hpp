@@ -14,10 +14,24 @@ inline const glm::vec4& facing_color(const Varyings& v, bool front_facing) {
   return front_facing ? v.front_color : v.back_color;
 }
 
+// GL 2.1 section 3.9 (color sum): with GL_SEPARATE_SPECULAR_COLOR the secondary colour is
+// added to the textured colour, clamped; a no-op otherwise (the secondary is 0).
+inline glm::vec4 add_secondary(const DrawState& state, const glm::vec4& color,
+                               const glm::vec3& secondary) {
+  if (!state.lighting || !state.light.separate_specular) return color;
+  return glm::vec4(glm::min(glm::vec3(color) + secondary, glm::vec3(1.0f)), color.a);
+}
+
+inline const glm::vec3& facing_secondary(const Varyings& v, bool front_facing) {
+  return front_facing ? v.front_secondary : v.back_secondary;
+}
+
 // Phong shading: the interpolated normal renormalised, and the lighting equation evaluated at
 // the fragment. Back-facing fragments under two-sided lighting use the flipped normal and the
 // back material.
-inline glm::vec4 shade_phong(const DrawState& state, const Varyings& v, bool front_facing) {
+// With GL_SEPARATE_SPECULAR_COLOR the specular part goes to *secondary (when given) instead.
+inline glm::vec4 shade_phong(const DrawState& state, const Varyings& v, bool front_facing,
+                             glm::vec3* secondary = nullptr) {
   if (!state.lighting) return v.front_color;
   const float length = glm::length(v.eye_normal);
   glm::vec3 normal = length > 0.0f ? v.eye_normal / length : glm::vec3(0.0f, 0.0f, 1.0f);
@@ -26,8 +40,13 @@ inline glm::vec4 shade_phong(const DrawState& state, const Varyings& v, bool fro
     normal = -normal;
     material = &state.light.back;
   }
-  return evaluate_lighting(state.light, *material,
-                           SurfacePoint{v.eye_position, normal, v.front_color});
+  const SurfacePoint point{v.eye_position, normal, v.front_color};
+  if (secondary != nullptr && state.light.separate_specular) {
+    const SeparateColors colors = evaluate_lighting_separate(state.light, *material, point);
+    *secondary = colors.secondary;
+    return colors.primary;
+  }
+  return evaluate_lighting(state.light, *material, point);
 }
 
 }  // namespace softgl::shade

@@ -149,4 +149,12 @@ glm::vec4 evaluate_lighting(const LightingState& state, const Material& material
   return glm::clamp(glm::vec4(sum, terms.alpha), 0.0f, 1.0f);
 }
 
+SeparateColors evaluate_lighting_separate(const LightingState& state, const Material& material,
+                                          const SurfacePoint& point) {
+  const LightingTerms terms = evaluate_lighting_terms(state, material, point);
+  const glm::vec3 primary = terms.emission_and_global_ambient + terms.ambient + terms.diffuse;
+  return {glm::clamp(glm::vec4(primary, terms.alpha), 0.0f, 1.0f),
+          glm::clamp(terms.specular, 0.0f, 1.0f)};
+}
+
 }  // namespace softgl

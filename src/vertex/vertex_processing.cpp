@@ -43,6 +43,21 @@ ClipVertex process_vertex(const DrawState& state, const VertexTransforms& transf
   // Flat and Gouraud: the lighting equation at the vertex (flat then uses the provoking
   // vertex's result for the whole primitive).
   SurfacePoint point{out.varyings.eye_position, eye_normal, color};
+  if (state.light.separate_specular) {  // GL_SEPARATE_SPECULAR_COLOR: primary + secondary
+    const SeparateColors front = evaluate_lighting_separate(state.light, state.light.front, point);
+    out.varyings.front_color = front.primary;
+    out.varyings.front_secondary = front.secondary;
+    if (state.light.two_sided) {
+      point.normal = -eye_normal;
+      const SeparateColors back = evaluate_lighting_separate(state.light, state.light.back, point);
+      out.varyings.back_color = back.primary;
+      out.varyings.back_secondary = back.secondary;
+    } else {
+      out.varyings.back_color = front.primary;
+      out.varyings.back_secondary = front.secondary;
+    }
+    return out;
+  }
   out.varyings.front_color = evaluate_lighting(state.light, state.light.front, point);
   if (state.light.two_sided) {
     point.normal = -eye_normal;  // back faces are lit with the flipped normal and back material

@@ -74,9 +74,9 @@ void set_light_model(Context& c, GLenum pname, const glm::vec4& v) {
       c.light.two_sided = v.x != 0.0f;
       return;
     case GL_LIGHT_MODEL_COLOR_CONTROL:
-      // Without textures, separate specular gives the single colour's sum (docs/GL.md).
       if (v.x != GL_SINGLE_COLOR && v.x != GL_SEPARATE_SPECULAR_COLOR)
         return c.error(GL_INVALID_ENUM);
+      c.light.separate_specular = v.x == GL_SEPARATE_SPECULAR_COLOR;
       return;
     default:
       return c.error(GL_INVALID_ENUM);

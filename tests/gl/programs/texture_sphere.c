@@ -6,9 +6,11 @@
  * LINEAR_MIPMAP_NEAREST; NEAREST_MIPMAP_LINEAR of GL_GENERATE_MIPMAP levels; MIRRORED_REPEAT
  * under a rotated texture matrix; flat shading with MODULATE and a luminance-alpha texture
  * under blending; then NEAREST_MIPMAP_NEAREST, GL_CLAMP with a border colour, ADD, and
- * CLAMP_TO_EDGE under a texture matrix that stretches the texture past its edges. */
+ * CLAMP_TO_EDGE under a texture matrix that stretches the texture past its edges; and
+ * GL_SEPARATE_SPECULAR_COLOR (section 3.9: the highlight added after texturing, untinted)
+ * with MODULATE, REPLACE, flat shading and no texture. */
 #define W 256
-#define H 192
+#define H 256
 #include <math.h>
 
 #include "common.h"
@@ -210,5 +212,34 @@ int main(int argc, char** argv) {
   cell(11);
   sphere(32, 16);
   log_error("third row");
+
+  /* Fourth row: the specular term as a secondary colour. */
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  glGetIntegerv(GL_LIGHT_MODEL_COLOR_CONTROL, &v);
+  log_int("color control", v);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glBindTexture(GL_TEXTURE_2D, textures[0]);
+  parameters(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT);
+  cell(12);
+  sphere(32, 16);
+  glBindTexture(GL_TEXTURE_2D, textures[2]);
+  parameters(GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR, GL_REPEAT);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  cell(13);
+  sphere(32, 16);
+  glBindTexture(GL_TEXTURE_2D, textures[0]);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glShadeModel(GL_FLAT);
+  cell(14);
+  sphere(20, 10);
+  glShadeModel(GL_SMOOTH);
+  glDisable(GL_TEXTURE_2D);
+  cell(15);
+  sphere(32, 16);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, 0x1234);
+  log_error("bad color control");
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+  glGetIntegerv(GL_LIGHT_MODEL_COLOR_CONTROL, &v);
+  log_int("color control", v);
   return end_program();
 }
