@@ -1,7 +1,8 @@
 #pragma once
 // The code the libFuzzer targets run on each input, shared with the GoogleTest regression
-// tests (tests/scene/fuzz_regression_test.cpp, tests/pipeline/fuzz_regression_test.cpp) so
-// that an input saved in tests/regressions/<target>/ replays exactly what the fuzzer ran.
+// tests (tests/pipeline/fuzz_regression_test.cpp in process, and
+// tests/scene/isolated_fuzz_replay_test.cpp isolated) so that an input saved in
+// tests/regressions/<target>/ replays exactly what the fuzzer ran.
 //
 // Neither entry catches anything but softgl::Error: any other exception, a crash or a
 // sanitizer report is a finding.
