@@ -18,17 +18,9 @@
 
 namespace softgl::pipeline {
 
-struct DrawContext {
-  DrawContext(const DrawState& s, Framebuffer& t, DrawStats& st)
-      : state(s), target(t), stats(st), primitive_stats(&st) {}
-
-  const DrawState& state;
-  Framebuffer& target;
-  // Counters: per fragment into `stats`; per primitive (assembled, accepted, clipped, culled,
-  // rasterized) into *primitive_stats, which a tiled draw points at the stats of the one tile
-  // that counts the primitive (pipeline.cpp), so that every count is made once.
-  DrawStats& stats;
-  DrawStats* primitive_stats;
+// What a draw decides once and every context of it (the whole draw's, each tile's) shares:
+// a tiled draw copies it into each tile's context whole (tiled_draw.cpp).
+struct DrawConstants {
   PixelRect clip_rect{};  // viewport, framebuffer and scissor intersected: what is drawn
   // The pixels this context writes: clip_rect for a whole draw, one tile of it in a tiled
   // draw. Every decision about a primitive (clipping, setup, line traversal) uses clip_rect,
@@ -54,6 +46,19 @@ struct DrawContext {
   // Phong shading through the span loop, for the lighting state it covers (pipeline.cpp);
   // null: shade::shade_phong per fragment.
   const PhongState* phong = nullptr;
+};
+
+struct DrawContext : DrawConstants {
+  DrawContext(const DrawState& s, Framebuffer& t, DrawStats& st)
+      : state(s), target(t), stats(st), primitive_stats(&st) {}
+
+  const DrawState& state;
+  Framebuffer& target;
+  // Counters: per fragment into `stats`; per primitive (assembled, accepted, clipped, culled,
+  // rasterized) into *primitive_stats, which a tiled draw points at the stats of the one tile
+  // that counts the primitive (pipeline.cpp), so that every count is made once.
+  DrawStats& stats;
+  DrawStats* primitive_stats;
   std::vector<Span> spans;          // scratch: one triangle's runs, reused by every triangle
   std::vector<ClipVertex> clipped;  // scratch for the clipper
   std::array<WindowVertex, 16> clipped_window;  // scratch: a clipped polygon's window vertices

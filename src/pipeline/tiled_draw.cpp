@@ -209,21 +209,8 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
     DrawStats not_counted;
     for (std::size_t tile = first; tile < last; ++tile) {
       DrawContext t(ctx.state, ctx.target, tile_stats[tile]);
-      t.clip_rect = ctx.clip_rect;
+      static_cast<DrawConstants&>(t) = ctx;  // everything the draw decided, then the tile
       t.tile_rect = grid.tile(static_cast<int>(tile));
-      t.planes = ctx.planes;
-      t.viewport_center = ctx.viewport_center;
-      t.viewport_half_size = ctx.viewport_half_size;
-      t.depth_scale = ctx.depth_scale;
-      t.depth_offset = ctx.depth_offset;
-      t.write_mask = ctx.write_mask;
-      t.fragment_counts = ctx.fragment_counts;
-      t.depth_steps = ctx.depth_steps;
-      t.depth_step = ctx.depth_step;
-      t.window_vertices = ctx.window_vertices;
-      t.fast_spans = ctx.fast_spans;
-      t.phong = ctx.phong;
-      t.span_state = ctx.span_state;
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         for (const std::uint32_t i : bins[chunk * tiles + tile]) {
           t.primitive_stats = owner[i] == tile ? &tile_stats[tile] : &not_counted;
