@@ -187,16 +187,14 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   ctx.fragment_counts = target.fragment_counts();
   ctx.depth_steps = std::ldexp(1.0, std::clamp(state.depth_bits, 1, 24)) - 1.0;
   ctx.depth_step = 1.0 / ctx.depth_steps;
-  // GL_SEPARATE_SPECULAR_COLOR sums two colours per fragment: the per-fragment path.
-  const bool one_color = !(state.lighting && state.light.separate_specular);
-  ctx.fast_spans = one_color && state.raster == RasterMethod::HalfSpace && !state.alpha_test &&
-                   !state.blend && !state.fog.enabled && state.texture.texture == nullptr &&
-                   ctx.fragment_counts == nullptr;
-  // Phong through the span loop under either rasterizer: the state the loop covers, and none
-  // of the per-fragment operations it leaves out.
-  const bool plain_fragments = one_color && !state.alpha_test && !state.blend &&
-                               !state.fog.enabled && state.texture.texture == nullptr &&
-                               ctx.fragment_counts == nullptr;
+  // What the span loop leaves to the per-fragment path: the alpha test, blending, fog,
+  // textures, overdraw counts, and GL_SEPARATE_SPECULAR_COLOR's two colours per fragment.
+  const bool plain_fragments = !(state.lighting && state.light.separate_specular) &&
+                               !state.alpha_test && !state.blend && !state.fog.enabled &&
+                               state.texture.texture == nullptr && ctx.fragment_counts == nullptr;
+  // Flat and Gouraud through the loop under the half-space rasterizer (the scanline one keeps
+  // the per-fragment path, which RasterEquivalence compares it with); Phong under both.
+  ctx.fast_spans = plain_fragments && state.raster == RasterMethod::HalfSpace;
   if (plain_fragments && make_phong_state(state, buffers.phong)) ctx.phong = &buffers.phong;
   ctx.span_state = {state.depth_test, state.depth_write, state.depth_func,
                     ctx.depth_steps,  ctx.depth_step,    ctx.write_mask};
