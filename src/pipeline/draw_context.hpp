@@ -43,9 +43,9 @@ struct DrawConstants {
   // The window vertex of every vertex the draw processed, where VertexCodes::windowed says
   // it has one (inside the guard band): made once per vertex, shared by its triangles.
   std::span<const WindowVertex> window_vertices;
-  // Phong shading through the span loop, for the lighting state it covers (pipeline.cpp);
-  // null: shade::shade_phong per fragment.
-  const PhongState* phong = nullptr;
+  // Phong shading through the span loop, for the lighting state it covers
+  // (shade/lighting_constants.hpp); null: shade::shade_phong per fragment.
+  const shade::LightingConstants* phong = nullptr;
 };
 
 struct DrawContext : DrawConstants {

@@ -61,58 +61,10 @@ PixelRect clip_rect_of(const DrawState& state, const Framebuffer& target) {
   return r;
 }
 
-// The lighting state the span loop's Phong shading covers (span_shading.hpp), made into its
-// per-draw constants; false for any other, which shade::shade_phong takes per fragment.
-bool make_phong_state(const DrawState& state, pipeline::PhongState& out) {
-  const LightingState& light = state.light;
-  if (state.shading != ShadingModel::Phong || !state.lighting || light.color_material ||
-      light.term != LightingTerm::All || light.specular_model != SpecularModel::BlinnPhong) {
-    return false;
-  }
-  out = pipeline::PhongState{};
-  out.local_viewer = light.local_viewer;
-  const Light* enabled[kMaxLights];
-  for (const Light& l : light.lights) {
-    if (!l.enabled) continue;
-    if (l.spot_cutoff_degrees != 180.0f) return false;  // spot cones: per fragment
-    enabled[out.light_count++] = &l;
-  }
-  for (int i = 0; i < out.light_count; ++i) {
-    const Light& l = *enabled[i];
-    pipeline::PhongLight& p = out.lights[i];
-    p.positional = l.position.w != 0.0f;
-    if (p.positional) {
-      p.position = glm::vec3(l.position) / l.position.w;
-    } else {
-      const glm::vec3 d(l.position);
-      const float length_squared = glm::dot(d, d);
-      p.direction = length_squared > 0.0f ? d / std::sqrt(length_squared) : glm::vec3(0.0f);
-    }
-    p.constant = l.constant_attenuation;
-    p.linear = l.linear_attenuation;
-    p.quadratic = l.quadratic_attenuation;
-  }
-  const Material* materials[2] = {&light.front, &light.back};
-  for (int side = 0; side < 2; ++side) {
-    const Material& m = *materials[side];
-    pipeline::PhongSide& s = out.sides[side];
-    s.emission_and_global_ambient =
-        glm::vec3(m.emission) + glm::vec3(m.ambient) * glm::vec3(light.global_ambient);
-    s.alpha = std::clamp(m.diffuse.a, 0.0f, 1.0f);
-    s.shininess = m.shininess;
-    for (int i = 0; i < out.light_count; ++i) {
-      s.ambient[i] = glm::vec3(m.ambient) * glm::vec3(enabled[i]->ambient);
-      s.diffuse[i] = glm::vec3(m.diffuse) * glm::vec3(enabled[i]->diffuse);
-      s.specular[i] = glm::vec3(m.specular) * glm::vec3(enabled[i]->specular);
-    }
-  }
-  return true;
-}
-
 struct DrawBuffers {
   std::vector<ClipVertex> vertices;
   std::vector<WindowVertex> window_vertices;
-  pipeline::PhongState phong;
+  shade::LightingConstants phong;  // Phong shading in the span loop
   std::vector<pipeline::VertexCodes> codes;
   std::vector<assembly::Primitive> primitives;
 };
@@ -147,16 +99,11 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   std::vector<ClipVertex>& vertices = buffers.vertices;
   std::vector<pipeline::VertexCodes>& codes = buffers.codes;
   std::vector<assembly::Primitive>& primitives = buffers.primitives;
-  if (threads == 1) {
-    vertex::process_vertices(state, stream, vertex_total, vertices);
-  } else {
-    const vertex::VertexTransforms transforms = vertex::make_transforms(state);
-    vertices.resize(vertex_total);
-    pipeline::parallel_for_range(vertex_total, 4096, threads, [&](std::size_t i0, std::size_t i1) {
-      for (std::size_t i = i0; i < i1; ++i)
-        vertices[i] = vertex::process_vertex(state, transforms, stream, i);
-    });
-  }
+  const vertex::VertexProcessor vertex_processor(state);
+  vertices.resize(vertex_total);
+  pipeline::parallel_for_range(vertex_total, 4096, threads, [&](std::size_t i0, std::size_t i1) {
+    vertex_processor.process(stream, i0, i1, vertices.data());
+  });
   stats.vertices_processed = vertex_total;
 
   // The guard band: x/y clipping only where a vertex leaves kGuardBandPixels around the
@@ -195,7 +142,10 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   // Flat and Gouraud through the loop under the half-space rasterizer (the scanline one keeps
   // the per-fragment path, which RasterEquivalence compares it with); Phong under both.
   ctx.fast_spans = plain_fragments && state.raster == RasterMethod::HalfSpace;
-  if (plain_fragments && make_phong_state(state, buffers.phong)) ctx.phong = &buffers.phong;
+  if (plain_fragments && state.shading == ShadingModel::Phong && state.lighting &&
+      shade::make_lighting_constants(state.light, buffers.phong)) {
+    ctx.phong = &buffers.phong;  // Phong lighting per pixel in the span loop
+  }
   ctx.span_state = {state.depth_test, state.depth_write, state.depth_func,
                     ctx.depth_steps,  ctx.depth_step,    ctx.write_mask};
   if (ctx.clip_rect.x0 >= ctx.clip_rect.x1 || ctx.clip_rect.y0 >= ctx.clip_rect.y1) {

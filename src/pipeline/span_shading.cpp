@@ -12,13 +12,14 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
-#include <hwy/contrib/math/math-inl.h>
-
 #include "pipeline/span_shading.hpp"
+#include "shade/lighting_lanes-inl.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace softgl::pipeline::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
+namespace lanes = softgl::shade::HWY_NAMESPACE;
+using lanes::Vec3Lanes;
 
 // Floats set the lane count (16 with AVX-512); the depth's quantisation runs in double on
 // each half; pixels are uint32 vectors of as many lanes.
@@ -73,11 +74,6 @@ HWY_INLINE hn::Vec<PixelTag> channel_bits(FloatVec v) {
   return hn::BitCast(PixelTag(), hn::ConvertTo(Int32Tag(), scaled));
 }
 
-// Three-component vectors of lanes, for the lighting equation.
-struct Vec3Lanes {
-  FloatVec x, y, z;
-};
-
 HWY_INLINE Vec3Lanes interpolate3(const FloatVec weights[3], const glm::vec3 (&v)[3]) {
   const FloatTag df;
   Vec3Lanes r;
@@ -90,87 +86,24 @@ HWY_INLINE Vec3Lanes interpolate3(const FloatVec weights[3], const glm::vec3 (&v
   return r;
 }
 
-HWY_INLINE FloatVec dot3(const Vec3Lanes& a, const Vec3Lanes& b) {
-  return hn::Add(hn::Add(hn::Mul(a.x, b.x), hn::Mul(a.y, b.y)), hn::Mul(a.z, b.z));
-}
-
-HWY_INLINE Vec3Lanes scale3(const Vec3Lanes& v, FloatVec s) {
-  return {hn::Mul(v.x, s), hn::Mul(v.y, s), hn::Mul(v.z, s)};
-}
-
-// lighting.cpp's normalize_or_zero: the zero vector stays zero.
-HWY_INLINE Vec3Lanes normalize_or_zero(const Vec3Lanes& v) {
-  const FloatTag df;
-  const FloatVec length_squared = dot3(v, v);
-  const FloatVec inv = hn::Div(hn::Set(df, 1.0f), hn::Sqrt(length_squared));
-  return scale3(v, hn::IfThenElseZero(length_squared > hn::Zero(df), inv));
-}
-
-// shade_phong + evaluate_lighting for the state PhongState covers, packed to RGBA8.
+// shade_phong + evaluate_lighting for the state LightingConstants covers, packed to RGBA8.
 HWY_INLINE hn::Vec<PixelTag> phong_color(const SpanTriangle& t, const FloatVec perspective[3]) {
   const FloatTag df;
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-  const PhongState& phong = *t.phong;
-  const PhongSide& side = phong.sides[t.side];
+  const shade::LightingConstants& lighting = *t.lighting;
+  const shade::ConstantSide& side = lighting.sides[t.side];
   const Vec3Lanes point = interpolate3(perspective, t.eye_position);
   // The interpolated normal renormalised; (0, 0, 1) where it is zero; flipped for the back.
   Vec3Lanes normal = interpolate3(perspective, t.eye_normal);
-  const FloatVec length = hn::Sqrt(dot3(normal, normal));
+  const FloatVec length = hn::Sqrt(lanes::dot3(normal, normal));
   const FloatMask has_length = length > zero;
   const FloatVec inv_length = hn::Div(one, length);
   normal.x = hn::IfThenElseZero(has_length, hn::Mul(normal.x, inv_length));
   normal.y = hn::IfThenElseZero(has_length, hn::Mul(normal.y, inv_length));
   normal.z = hn::IfThenElse(has_length, hn::Mul(normal.z, inv_length), one);
-  if (t.flip_normal) normal = scale3(normal, hn::Set(df, -1.0f));
-  const Vec3Lanes to_viewer = phong.local_viewer
-                                  ? normalize_or_zero(scale3(point, hn::Set(df, -1.0f)))
-                                  : Vec3Lanes{zero, zero, one};
-
+  if (t.flip_normal) normal = lanes::scale3(normal, hn::Set(df, -1.0f));
   FloatVec sum[3];
-  for (int c = 0; c < 3; ++c) sum[c] = hn::Set(df, side.emission_and_global_ambient[c]);
-  for (int i = 0; i < phong.light_count; ++i) {
-    const PhongLight& light = phong.lights[i];
-    Vec3Lanes to_light;
-    FloatVec attenuation = one;
-    if (light.positional) {
-      const Vec3Lanes towards{hn::Sub(hn::Set(df, light.position.x), point.x),
-                              hn::Sub(hn::Set(df, light.position.y), point.y),
-                              hn::Sub(hn::Set(df, light.position.z), point.z)};
-      const FloatVec distance = hn::Sqrt(dot3(towards, towards));
-      to_light = scale3(towards, hn::IfThenElseZero(distance > zero, hn::Div(one, distance)));
-      // distance_attenuation: 1 / (kc + kl d + kq d^2), capped; 1 where not positive.
-      const FloatVec denominator = hn::Add(
-          hn::Add(hn::Set(df, light.constant), hn::Mul(hn::Set(df, light.linear), distance)),
-          hn::Mul(hn::Mul(hn::Set(df, light.quadratic), distance), distance));
-      attenuation = hn::IfThenElse(denominator > zero,
-                                   hn::Min(hn::Div(one, denominator), hn::Set(df, 1e30f)), one);
-    } else {
-      to_light = {hn::Set(df, light.direction.x), hn::Set(df, light.direction.y),
-                  hn::Set(df, light.direction.z)};
-    }
-    const FloatVec n_dot_l = dot3(normal, to_light);
-    // Blinn-Phong: max(N.H, 0)^shininess where N.L > 0 (pow(0, 0) = 1).
-    const Vec3Lanes half_vector =
-        normalize_or_zero({hn::Add(to_light.x, to_viewer.x), hn::Add(to_light.y, to_viewer.y),
-                           hn::Add(to_light.z, to_viewer.z)});
-    const FloatVec cosine = hn::Max(dot3(normal, half_vector), zero);
-    FloatVec highlight = one;
-    if (side.shininess != 0.0f) {
-      const FloatMask lit = cosine > zero;
-      const FloatVec exponent = hn::Max(
-          hn::Mul(hn::Set(df, side.shininess), hn::Log(df, hn::IfThenElse(lit, cosine, one))),
-          hn::Set(df, -87.0f));  // below that the highlight is 0 in any colour
-      highlight = hn::IfThenElseZero(lit, hn::Exp(df, exponent));
-    }
-    highlight = hn::IfThenElseZero(n_dot_l > zero, highlight);
-    const FloatVec diffuse = hn::Mul(attenuation, hn::Max(n_dot_l, zero));
-    const FloatVec specular = hn::Mul(attenuation, highlight);
-    for (int c = 0; c < 3; ++c) {
-      sum[c] = hn::Add(sum[c], hn::Mul(attenuation, hn::Set(df, side.ambient[i][c])));
-      sum[c] = hn::Add(sum[c], hn::Mul(diffuse, hn::Set(df, side.diffuse[i][c])));
-      sum[c] = hn::Add(sum[c], hn::Mul(specular, hn::Set(df, side.specular[i][c])));
-    }
-  }
+  lanes::light_sum(lighting, side, point, normal, lanes::to_viewer_lanes(lighting, point), sum);
   hn::Vec<PixelTag> packed = hn::ShiftLeftSame(channel_bits(hn::Set(df, side.alpha)), 24);
   for (int c = 0; c < 3; ++c) {
     packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(sum[c]), 8 * c));

@@ -13,36 +13,10 @@
 #include <glm/glm.hpp>
 
 #include "raster/triangle_setup.hpp"
+#include "shade/lighting_constants.hpp"
 #include "softgl/draw.hpp"
 
 namespace softgl::pipeline {
-
-// Per-pixel (Phong) lighting in the loop: GL's equation (section 2.14.1) for the common
-// state — any number of directional or positional lights with distance attenuation, no spot
-// cones, no colour material, Blinn-Phong highlights, local or infinite viewer — with each
-// light's products of material and light colours made once per draw. (The per-fragment path,
-// shade::shade_phong, takes every other lighting state.) Highlights use exp(n log(N.H)) of
-// Highway's math library instead of std::pow: within a few float ulps of it.
-struct PhongLight {
-  bool positional = false;
-  glm::vec3 position{0.0f};   // positional: the light's eye position (P / w)
-  glm::vec3 direction{0.0f};  // directional: the unit vector towards it
-  float constant = 1.0f, linear = 0.0f, quadratic = 0.0f;
-};
-
-struct PhongSide {  // what depends on the material of one side (front, back)
-  glm::vec3 emission_and_global_ambient{0.0f};
-  float alpha = 1.0f;  // the diffuse material's alpha, clamped
-  float shininess = 0.0f;
-  glm::vec3 ambient[8]{}, diffuse[8]{}, specular[8]{};  // material x light colours
-};
-
-struct PhongState {
-  int light_count = 0;  // the enabled lights, in order
-  PhongLight lights[8]{};
-  bool local_viewer = false;
-  PhongSide sides[2]{};  // 0: front, 1: back
-};
 
 enum class SpanShading { Flat, Gouraud, Phong };
 
@@ -55,10 +29,11 @@ struct SpanTriangle {
   glm::vec4 color[3]{};                     // Gouraud: the vertex colours
   std::uint32_t flat_color = 0;             // flat: the packed colour of every fragment
   SpanShading shading = SpanShading::Flat;
-  // Phong: the vertices' eye positions and normals, the lighting, the side lit and whether
-  // its normal is flipped (the back side of two-sided lighting).
+  // Phong: the vertices' eye positions and normals, the lighting (per-pixel lighting in the
+  // loop covers the state LightingConstants covers), the side lit and whether its normal is
+  // flipped (the back side of two-sided lighting).
   glm::vec3 eye_position[3]{}, eye_normal[3]{};
-  const PhongState* phong = nullptr;
+  const shade::LightingConstants* lighting = nullptr;
   int side = 0;
   bool flip_normal = false;
 };

@@ -164,7 +164,7 @@ void fill_phong_spans(DrawContext& ctx, const raster::TriangleSetup& t, bool fro
     s.eye_position[k] = t.vertex[k]->varyings.eye_position;
     s.eye_normal[k] = t.vertex[k]->varyings.eye_normal;
   }
-  s.phong = ctx.phong;
+  s.lighting = ctx.phong;
   const bool back = !front_facing && ctx.state.light.two_sided;
   s.side = back ? 1 : 0;
   s.flip_normal = back;

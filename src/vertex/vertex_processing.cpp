@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "vertex/vertex_lanes.hpp"
+
 namespace softgl::vertex {
 
 VertexTransforms make_transforms(const DrawState& state) {
@@ -70,9 +72,33 @@ ClipVertex process_vertex(const DrawState& state, const VertexTransforms& transf
 
 void process_vertices(const DrawState& state, const VertexStream& stream, std::size_t count,
                       std::vector<ClipVertex>& out) {
-  const VertexTransforms transforms = make_transforms(state);
   out.resize(count);
-  for (std::size_t i = 0; i < count; ++i) out[i] = process_vertex(state, transforms, stream, i);
+  VertexProcessor(state).process(stream, 0, count, out.data());
+}
+
+VertexProcessor::VertexProcessor(const DrawState& state)
+    : state_(state), transforms_(make_transforms(state)) {
+  if (!state.lighting || state.shading == ShadingModel::Phong) {
+    path_ = Path::LanesUnlit;
+  } else if (!state.light.separate_specular &&
+             shade::make_lighting_constants(state.light, lighting_)) {
+    path_ = Path::LanesLit;
+  }
+}
+
+void VertexProcessor::process(const VertexStream& stream, std::size_t begin, std::size_t end,
+                              ClipVertex* out) const {
+  switch (path_) {
+    case Path::LanesUnlit:
+      process_vertices_lanes(state_, transforms_, nullptr, stream, begin, end, out);
+      return;
+    case Path::LanesLit:
+      process_vertices_lanes(state_, transforms_, &lighting_, stream, begin, end, out);
+      return;
+    case Path::PerVertex:
+      break;
+  }
+  for (std::size_t i = begin; i < end; ++i) out[i] = process_vertex(state_, transforms_, stream, i);
 }
 
 }  // namespace softgl::vertex

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/vertex.hpp"
+#include "shade/lighting_constants.hpp"
 #include "softgl/draw.hpp"
 
 namespace softgl::vertex {
@@ -25,5 +26,27 @@ ClipVertex process_vertex(const DrawState& state, const VertexTransforms& transf
 // Processes vertices 0..count-1 of `stream` into `out` (resized to count).
 void process_vertices(const DrawState& state, const VertexStream& stream, std::size_t count,
                       std::vector<ClipVertex>& out);
+
+// One draw's vertex processing, decided once: the transforms, and whether the SIMD loop
+// (vertex_lanes.hpp) covers the state — every state without lighting at the vertices
+// (lighting off, Phong shading), and lit flat and Gouraud shading where
+// shade::LightingConstants covers the lighting and GL_SEPARATE_SPECULAR_COLOR is off. The
+// rest takes process_vertex one vertex at a time. Either way every vertex of a draw takes the
+// same path, so the picture does not depend on how the vertices are split among threads.
+class VertexProcessor {
+ public:
+  explicit VertexProcessor(const DrawState& state);
+
+  // Vertices [begin, end) of `stream` into out[begin, end).
+  void process(const VertexStream& stream, std::size_t begin, std::size_t end,
+               ClipVertex* out) const;
+
+ private:
+  enum class Path { PerVertex, LanesUnlit, LanesLit };
+  const DrawState& state_;
+  VertexTransforms transforms_;
+  shade::LightingConstants lighting_;
+  Path path_ = Path::PerVertex;
+};
 
 }  // namespace softgl::vertex

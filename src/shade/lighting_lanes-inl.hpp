@@ -1,0 +1,112 @@
+// The lighting equation (GL 2.1 section 2.14.1) on SIMD lanes, for the state
+// LightingConstants covers (lighting_constants.hpp): one vertex (vertex/vertex_lanes.cpp) or
+// one pixel (pipeline/span_shading.cpp) a lane. Compiled once per Highway target by the
+// files that include it after <hwy/foreach_target.h>, hence the per-target include guard
+// (Highway's "-inl" convention) in place of #pragma once.
+#if defined(SOFTGL_SHADE_LIGHTING_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SOFTGL_SHADE_LIGHTING_LANES_INL_H_
+#undef SOFTGL_SHADE_LIGHTING_LANES_INL_H_
+#else
+#define SOFTGL_SHADE_LIGHTING_LANES_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+#include <hwy/contrib/math/math-inl.h>
+
+#include "shade/lighting_constants.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace softgl::shade::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using LaneTag = hn::ScalableTag<float>;
+using LaneVec = hn::Vec<LaneTag>;
+
+// Three-component vectors of lanes.
+struct Vec3Lanes {
+  LaneVec x, y, z;
+};
+
+HWY_INLINE LaneVec dot3(const Vec3Lanes& a, const Vec3Lanes& b) {
+  return hn::Add(hn::Add(hn::Mul(a.x, b.x), hn::Mul(a.y, b.y)), hn::Mul(a.z, b.z));
+}
+
+HWY_INLINE Vec3Lanes scale3(const Vec3Lanes& v, LaneVec s) {
+  return {hn::Mul(v.x, s), hn::Mul(v.y, s), hn::Mul(v.z, s)};
+}
+
+// lighting.cpp's normalize_or_zero: the zero vector stays zero.
+HWY_INLINE Vec3Lanes normalize_or_zero(const Vec3Lanes& v) {
+  const LaneTag df;
+  const LaneVec length_squared = dot3(v, v);
+  const LaneVec inv = hn::Div(hn::Set(df, 1.0f), hn::Sqrt(length_squared));
+  return scale3(v, hn::IfThenElseZero(length_squared > hn::Zero(df), inv));
+}
+
+// V: towards the eye at the origin under GL_LIGHT_MODEL_LOCAL_VIEWER, else (0, 0, 1).
+HWY_INLINE Vec3Lanes to_viewer_lanes(const LightingConstants& lighting, const Vec3Lanes& point) {
+  const LaneTag df;
+  if (!lighting.local_viewer) return {hn::Zero(df), hn::Zero(df), hn::Set(df, 1.0f)};
+  return normalize_or_zero(scale3(point, hn::Set(df, -1.0f)));
+}
+
+// The unclamped red, green and blue of the lit colour of `side` at eye-space `point` with
+// unit `normal` (already facing the side lit), the viewer direction from to_viewer_lanes;
+// alpha is side.alpha. Highlights use exp(n log(N.H)) of Highway's math library instead of
+// std::pow: within a few float ulps of it.
+HWY_INLINE void light_sum(const LightingConstants& lighting, const ConstantSide& side,
+                          const Vec3Lanes& point, const Vec3Lanes& normal,
+                          const Vec3Lanes& to_viewer, LaneVec sum[3]) {
+  const LaneTag df;
+  const LaneVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  for (int c = 0; c < 3; ++c) sum[c] = hn::Set(df, side.emission_and_global_ambient[c]);
+  for (int i = 0; i < lighting.light_count; ++i) {
+    const ConstantLight& light = lighting.lights[i];
+    Vec3Lanes to_light;
+    LaneVec attenuation = one;
+    if (light.positional) {
+      const Vec3Lanes towards{hn::Sub(hn::Set(df, light.position.x), point.x),
+                              hn::Sub(hn::Set(df, light.position.y), point.y),
+                              hn::Sub(hn::Set(df, light.position.z), point.z)};
+      const LaneVec distance = hn::Sqrt(dot3(towards, towards));
+      to_light = scale3(towards, hn::IfThenElseZero(distance > zero, hn::Div(one, distance)));
+      // distance_attenuation: 1 / (kc + kl d + kq d^2), capped; 1 where not positive.
+      const LaneVec denominator = hn::Add(
+          hn::Add(hn::Set(df, light.constant), hn::Mul(hn::Set(df, light.linear), distance)),
+          hn::Mul(hn::Mul(hn::Set(df, light.quadratic), distance), distance));
+      attenuation = hn::IfThenElse(denominator > zero,
+                                   hn::Min(hn::Div(one, denominator), hn::Set(df, 1e30f)), one);
+    } else {
+      to_light = {hn::Set(df, light.direction.x), hn::Set(df, light.direction.y),
+                  hn::Set(df, light.direction.z)};
+    }
+    const LaneVec n_dot_l = dot3(normal, to_light);
+    // Blinn-Phong: max(N.H, 0)^shininess where N.L > 0 (pow(0, 0) = 1).
+    const Vec3Lanes half_vector =
+        normalize_or_zero({hn::Add(to_light.x, to_viewer.x), hn::Add(to_light.y, to_viewer.y),
+                           hn::Add(to_light.z, to_viewer.z)});
+    const LaneVec cosine = hn::Max(dot3(normal, half_vector), zero);
+    LaneVec highlight = one;
+    if (side.shininess != 0.0f) {
+      const auto lit = cosine > zero;
+      const LaneVec exponent = hn::Max(
+          hn::Mul(hn::Set(df, side.shininess), hn::Log(df, hn::IfThenElse(lit, cosine, one))),
+          hn::Set(df, -87.0f));  // below that the highlight is 0 in any colour
+      highlight = hn::IfThenElseZero(lit, hn::Exp(df, exponent));
+    }
+    highlight = hn::IfThenElseZero(n_dot_l > zero, highlight);
+    const LaneVec diffuse = hn::Mul(attenuation, hn::Max(n_dot_l, zero));
+    const LaneVec specular = hn::Mul(attenuation, highlight);
+    for (int c = 0; c < 3; ++c) {
+      sum[c] = hn::Add(sum[c], hn::Mul(attenuation, hn::Set(df, side.ambient[i][c])));
+      sum[c] = hn::Add(sum[c], hn::Mul(diffuse, hn::Set(df, side.diffuse[i][c])));
+      sum[c] = hn::Add(sum[c], hn::Mul(specular, hn::Set(df, side.specular[i][c])));
+    }
+  }
+}
+
+}  // namespace softgl::shade::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target include guard

@@ -1,0 +1,176 @@
+// process_vertices_lanes (vertex_lanes.hpp), once per SIMD target through Highway's
+// foreach_target, the best one picked at run time (HWY_DYNAMIC_DISPATCH). Attributes are
+// gathered into one vector per component (structure of arrays), transformed and lit a vector
+// at a time, and written back as ClipVertex records.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "vertex/vertex_lanes.cpp"
+#include <hwy/foreach_target.h>  // must come before highway.h
+#include <hwy/highway.h>
+
+#include "shade/lighting_lanes-inl.hpp"
+#include "vertex/vertex_lanes.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace softgl::vertex::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+namespace lanes = softgl::shade::HWY_NAMESPACE;
+using lanes::Vec3Lanes;
+
+using FloatTag = hn::ScalableTag<float>;
+using FloatVec = hn::Vec<FloatTag>;
+constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+
+// Components of `array` for vertices first..first+n-1, one vector per component; lanes past
+// n, and every lane of an empty array, take `fallback` (GL's current value).
+HWY_INLINE void gather(const AttributeArray& array, const glm::vec4& fallback, std::size_t first,
+                       std::size_t n, FloatVec out[4]) {
+  const FloatTag df;
+  if (array.empty()) {
+    for (int c = 0; c < 4; ++c) out[c] = hn::Set(df, fallback[c]);
+    return;
+  }
+  HWY_ALIGN float components[4][kMaxLanes];
+  const std::size_t lanes_total = hn::Lanes(df);
+  for (std::size_t i = 0; i < lanes_total; ++i) {
+    const glm::vec4 v = i < n ? array.fetch(first + i) : fallback;
+    for (int c = 0; c < 4; ++c) components[c][i] = v[c];
+  }
+  for (int c = 0; c < 4; ++c) out[c] = hn::Load(df, components[c]);
+}
+
+// glm's mat4 * vec4, in its order: (m0 x + m1 y) + (m2 z + m3 w), row by row.
+HWY_INLINE void transform4(const glm::mat4& m, const FloatVec v[4], FloatVec out[4]) {
+  const FloatTag df;
+  for (int r = 0; r < 4; ++r) {
+    out[r] =
+        hn::Add(hn::Add(hn::Mul(hn::Set(df, m[0][r]), v[0]), hn::Mul(hn::Set(df, m[1][r]), v[1])),
+                hn::Add(hn::Mul(hn::Set(df, m[2][r]), v[2]), hn::Mul(hn::Set(df, m[3][r]), v[3])));
+  }
+}
+
+// glm's mat3 * vec3: (m0 x + m1 y) + m2 z, row by row.
+HWY_INLINE Vec3Lanes transform3(const glm::mat3& m, const FloatVec v[3]) {
+  const FloatTag df;
+  FloatVec r[3];
+  for (int k = 0; k < 3; ++k) {
+    r[k] =
+        hn::Add(hn::Add(hn::Mul(hn::Set(df, m[0][k]), v[0]), hn::Mul(hn::Set(df, m[1][k]), v[1])),
+                hn::Mul(hn::Set(df, m[2][k]), v[2]));
+  }
+  return {r[0], r[1], r[2]};
+}
+
+// evaluate_lighting's clamp of the lit colour to [0, 1], alpha from the side.
+HWY_INLINE void lit_color(const shade::LightingConstants& lighting, const shade::ConstantSide& side,
+                          const Vec3Lanes& point, const Vec3Lanes& normal,
+                          const Vec3Lanes& to_viewer, FloatVec out[4]) {
+  const FloatTag df;
+  lanes::light_sum(lighting, side, point, normal, to_viewer, out);
+  for (int c = 0; c < 3; ++c) out[c] = hn::Min(hn::Max(out[c], hn::Zero(df)), hn::Set(df, 1.0f));
+  out[3] = hn::Set(df, side.alpha);
+}
+
+void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transforms,
+                          const shade::LightingConstants* lighting, const VertexStream& stream,
+                          std::size_t begin, std::size_t end, ClipVertex* out) {
+  const FloatTag df;
+  const std::size_t lanes_total = hn::Lanes(df);
+  const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  // The results of one vector of vertices, a row of lanes per component, written back as
+  // ClipVertex records at the end of each step.
+  enum Row {
+    kClip = 0,         // 4 rows
+    kEyePosition = 4,  // 3
+    kEyeNormal = 7,    // 3
+    kTexcoord = 10,    // 4
+    kFront = 14,       // 4
+    kBack = 18,        // 4
+    kRows = 22
+  };
+  HWY_ALIGN float rows[kRows][kMaxLanes];
+  const auto store = [&](int row, FloatVec v) { hn::Store(v, df, rows[row]); };
+
+  for (std::size_t first = begin; first < end; first += lanes_total) {
+    const std::size_t n = std::min(lanes_total, end - first);
+    FloatVec object[4], normal_in[4], color[4], texcoord_in[4];
+    gather(stream.positions, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), first, n, object);
+    gather(stream.colors, stream.current_color, first, n, color);
+    gather(stream.normals, glm::vec4(stream.current_normal, 0.0f), first, n, normal_in);
+    gather(stream.texcoords, stream.current_texcoord, first, n, texcoord_in);
+
+    FloatVec eye[4], clip[4], texcoord[4];
+    transform4(transforms.modelview, object, eye);
+    transform4(transforms.modelview_projection, object, clip);
+    const FloatVec w = hn::IfThenElse(hn::Ne(eye[3], zero), eye[3], one);
+    const Vec3Lanes point{hn::Div(eye[0], w), hn::Div(eye[1], w), hn::Div(eye[2], w)};
+    Vec3Lanes normal = transform3(transforms.normal_matrix, normal_in);
+    if (state.normalize) {
+      const FloatVec length = hn::Sqrt(lanes::dot3(normal, normal));
+      const auto has_length = length > zero;
+      normal = {hn::IfThenElse(has_length, hn::Div(normal.x, length), normal.x),
+                hn::IfThenElse(has_length, hn::Div(normal.y, length), normal.y),
+                hn::IfThenElse(has_length, hn::Div(normal.z, length), normal.z)};
+    }
+    transform4(state.texture_matrix, texcoord_in, texcoord);
+
+    FloatVec front[4], back[4];
+    if (lighting == nullptr) {
+      for (int c = 0; c < 4; ++c) front[c] = back[c] = color[c];
+    } else {
+      const Vec3Lanes to_viewer = lanes::to_viewer_lanes(*lighting, point);
+      lit_color(*lighting, lighting->sides[0], point, normal, to_viewer, front);
+      if (state.light.two_sided) {  // the back: flipped normal, back material
+        const FloatVec minus = hn::Set(df, -1.0f);
+        lit_color(*lighting, lighting->sides[1], point, lanes::scale3(normal, minus), to_viewer,
+                  back);
+      } else {
+        for (int c = 0; c < 4; ++c) back[c] = front[c];
+      }
+    }
+
+    for (int c = 0; c < 4; ++c) {
+      store(kClip + c, clip[c]);
+      store(kTexcoord + c, texcoord[c]);
+      store(kFront + c, front[c]);
+      store(kBack + c, back[c]);
+    }
+    const FloatVec position_rows[3] = {point.x, point.y, point.z};
+    const FloatVec normal_rows[3] = {normal.x, normal.y, normal.z};
+    for (int c = 0; c < 3; ++c) {
+      store(kEyePosition + c, position_rows[c]);
+      store(kEyeNormal + c, normal_rows[c]);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      ClipVertex& v = out[first + i];
+      v.clip = {rows[kClip][i], rows[kClip + 1][i], rows[kClip + 2][i], rows[kClip + 3][i]};
+      Varyings& o = v.varyings;
+      o.front_color = {rows[kFront][i], rows[kFront + 1][i], rows[kFront + 2][i],
+                       rows[kFront + 3][i]};
+      o.back_color = {rows[kBack][i], rows[kBack + 1][i], rows[kBack + 2][i], rows[kBack + 3][i]};
+      o.eye_position = {rows[kEyePosition][i], rows[kEyePosition + 1][i],
+                        rows[kEyePosition + 2][i]};
+      o.eye_normal = {rows[kEyeNormal][i], rows[kEyeNormal + 1][i], rows[kEyeNormal + 2][i]};
+      o.texcoord = {rows[kTexcoord][i], rows[kTexcoord + 1][i], rows[kTexcoord + 2][i],
+                    rows[kTexcoord + 3][i]};
+      o.front_secondary = glm::vec3(0.0f);
+      o.back_secondary = glm::vec3(0.0f);
+    }
+  }
+}
+
+}  // namespace softgl::vertex::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace softgl::vertex {
+
+HWY_EXPORT(ProcessVerticesLanes);
+
+void process_vertices_lanes(const DrawState& state, const VertexTransforms& transforms,
+                            const shade::LightingConstants* lighting, const VertexStream& stream,
+                            std::size_t begin, std::size_t end, ClipVertex* out) {
+  HWY_DYNAMIC_DISPATCH(ProcessVerticesLanes)(state, transforms, lighting, stream, begin, end, out);
+}
+
+}  // namespace softgl::vertex
+#endif

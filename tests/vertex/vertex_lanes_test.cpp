@@ -1,0 +1,179 @@
+// The SIMD vertex loop (vertex_lanes.hpp) against process_vertex, one vertex at a time, on
+// random vertices and random states: positions, eye positions, normals and texture
+// coordinates are the same bits; lit colours within 2e-5 (the highlight's exp/log against
+// std::pow, a few float ulps); every lane of a partial last vector and any start offset.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <glm/gtc/matrix_transform.hpp>
+#include <random>
+#include <vector>
+
+#include "vertex/vertex_lanes.hpp"
+#include "vertex/vertex_processing.hpp"
+
+namespace softgl::vertex {
+namespace {
+
+struct RandomDraw {
+  std::vector<float> positions, normals, colors, texcoords;
+  VertexStream stream;
+  DrawState state;
+};
+
+float uniform(std::mt19937& rng, float lo, float hi) {
+  return std::uniform_real_distribution<float>(lo, hi)(rng);
+}
+
+AttributeArray array_of(const std::vector<float>& data, int size, std::size_t count) {
+  AttributeArray a;
+  a.data = data.data();
+  a.size = size;
+  a.count = count;
+  return a;
+}
+
+// `count` random vertices, with or without colour, normal and texture arrays, under a random
+// modelview (rotation, non-uniform scale, translation), perspective projection and texture
+// matrix.
+void make_draw(std::mt19937& rng, std::size_t count, RandomDraw& d) {
+  const int position_size = 3 + static_cast<int>(rng() % 2);
+  for (std::size_t i = 0; i < count; ++i) {
+    for (int c = 0; c < position_size; ++c) {
+      d.positions.push_back(c == 3 ? uniform(rng, 0.5f, 2.0f) : uniform(rng, -3.0f, 3.0f));
+    }
+    for (int c = 0; c < 3; ++c) d.normals.push_back(uniform(rng, -1.0f, 1.0f));
+    for (int c = 0; c < 4; ++c) d.colors.push_back(uniform(rng, 0.0f, 1.0f));
+    for (int c = 0; c < 2; ++c) d.texcoords.push_back(uniform(rng, -2.0f, 2.0f));
+  }
+  d.stream.positions = array_of(d.positions, position_size, count);
+  if (rng() % 4 != 0) d.stream.normals = array_of(d.normals, 3, count);
+  if (rng() % 2 != 0) d.stream.colors = array_of(d.colors, 4, count);
+  if (rng() % 2 != 0) d.stream.texcoords = array_of(d.texcoords, 2, count);
+  d.stream.vertex_count = count;
+  d.stream.current_normal = glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f));
+  d.stream.current_color = glm::vec4(0.9f, 0.4f, 0.2f, 0.7f);
+
+  glm::mat4 mv = glm::translate(glm::mat4(1.0f), glm::vec3(uniform(rng, -1, 1), 0.5f, -6.0f));
+  mv = glm::rotate(mv, uniform(rng, 0.0f, 6.0f), glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f)));
+  mv = glm::scale(mv, glm::vec3(uniform(rng, 0.5f, 2.0f), 1.0f, uniform(rng, 0.5f, 2.0f)));
+  d.state.modelview = mv;
+  d.state.projection = glm::perspective(0.8f, 1.5f, 0.5f, 40.0f);
+  d.state.texture_matrix = glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(0.0f, 0.0f, 1.0f));
+  d.state.normalize = rng() % 2 != 0;
+}
+
+// A random lighting state of the kind LightingConstants covers: 1-8 lights, directional or
+// positional with random attenuation, random materials and shininess (0 included).
+void make_lighting(std::mt19937& rng, LightingState& light) {
+  const int lights = 1 + static_cast<int>(rng() % kMaxLights);
+  for (int i = 0; i < lights; ++i) {
+    Light& l = light.lights[(i * 3) % kMaxLights];
+    l.enabled = true;
+    const bool positional = rng() % 2 != 0;
+    l.position = glm::vec4(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5),
+                           positional ? uniform(rng, 0.5f, 2.0f) : 0.0f);
+    l.ambient = glm::vec4(uniform(rng, 0, 0.3f), uniform(rng, 0, 0.3f), 0.1f, 1.0f);
+    l.diffuse = glm::vec4(uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0, 1), 1.0f);
+    l.specular = glm::vec4(uniform(rng, 0, 1), 1.0f, uniform(rng, 0, 1), 1.0f);
+    if (positional) {
+      l.constant_attenuation = uniform(rng, 0.2f, 1.0f);
+      l.linear_attenuation = uniform(rng, 0.0f, 0.2f);
+      l.quadratic_attenuation = uniform(rng, 0.0f, 0.05f);
+    }
+  }
+  for (Material* m : {&light.front, &light.back}) {
+    m->ambient = glm::vec4(uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0, 1), 1.0f);
+    m->diffuse = glm::vec4(uniform(rng, 0, 1), uniform(rng, 0, 1), 0.5f, uniform(rng, 0, 1));
+    m->specular = glm::vec4(uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0, 1), 1.0f);
+    m->emission = glm::vec4(0.05f, 0.0f, uniform(rng, 0, 0.1f), 1.0f);
+    m->shininess = rng() % 5 == 0 ? 0.0f : uniform(rng, 1.0f, 128.0f);
+  }
+  light.local_viewer = rng() % 2 != 0;
+  light.two_sided = rng() % 2 != 0;
+}
+
+void expect_same_bits(const glm::vec4& lanes, const glm::vec4& scalar, const char* what,
+                      std::size_t i) {
+  for (int c = 0; c < 4; ++c) {
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(lanes[c]), std::bit_cast<std::uint32_t>(scalar[c]))
+        << what << " component " << c << " of vertex " << i << ": " << lanes[c] << " vs "
+        << scalar[c];
+  }
+}
+
+void expect_near(const glm::vec4& lanes, const glm::vec4& scalar, const char* what, std::size_t i) {
+  for (int c = 0; c < 4; ++c) {
+    ASSERT_NEAR(lanes[c], scalar[c], 2e-5f) << what << " component " << c << " of vertex " << i;
+  }
+}
+
+// Runs the loop on [begin, count) and compares every vertex with process_vertex.
+void compare(const RandomDraw& d, const shade::LightingConstants* lighting, std::size_t begin) {
+  const std::size_t count = d.stream.vertex_count;
+  const VertexTransforms transforms = make_transforms(d.state);
+  std::vector<ClipVertex> lanes(count);
+  process_vertices_lanes(d.state, transforms, lighting, d.stream, begin, count, lanes.data());
+  for (std::size_t i = begin; i < count; ++i) {
+    const ClipVertex scalar = process_vertex(d.state, transforms, d.stream, i);
+    const Varyings &a = lanes[i].varyings, &b = scalar.varyings;
+    expect_same_bits(lanes[i].clip, scalar.clip, "clip", i);
+    expect_same_bits(glm::vec4(a.eye_position, 0), glm::vec4(b.eye_position, 0), "eye", i);
+    expect_same_bits(glm::vec4(a.eye_normal, 0), glm::vec4(b.eye_normal, 0), "normal", i);
+    expect_same_bits(a.texcoord, b.texcoord, "texcoord", i);
+    if (lighting == nullptr) {
+      expect_same_bits(a.front_color, b.front_color, "colour", i);
+      expect_same_bits(a.back_color, b.back_color, "back colour", i);
+    } else {
+      expect_near(a.front_color, b.front_color, "lit colour", i);
+      expect_near(a.back_color, b.back_color, "lit back colour", i);
+    }
+    ASSERT_EQ(a.front_secondary, glm::vec3(0.0f));
+    ASSERT_EQ(a.back_secondary, glm::vec3(0.0f));
+  }
+}
+
+TEST(VertexLanes, UnlitVerticesAreTheSameBitsAsPerVertex) {
+  std::mt19937 rng(11);
+  for (int round = 0; round < 60; ++round) {
+    RandomDraw d;
+    make_draw(rng, 1 + rng() % 70, d);  // partial last vectors of every lane count
+    compare(d, nullptr, rng() % 3 == 0 ? rng() % d.stream.vertex_count : 0);
+  }
+}
+
+TEST(VertexLanes, LitVerticesMatchEvaluateLighting) {
+  std::mt19937 rng(23);
+  for (int round = 0; round < 200; ++round) {
+    RandomDraw d;
+    make_draw(rng, 1 + rng() % 70, d);
+    d.state.lighting = true;
+    d.state.shading = ShadingModel::Gouraud;
+    make_lighting(rng, d.state.light);
+    shade::LightingConstants constants;
+    ASSERT_TRUE(shade::make_lighting_constants(d.state.light, constants));
+    compare(d, &constants, rng() % 3 == 0 ? rng() % d.stream.vertex_count : 0);
+  }
+}
+
+TEST(VertexLanes, ConstantsLeaveOutWhatTheyDoNotCover) {
+  shade::LightingConstants constants;
+  LightingState light;
+  light.lights[0].enabled = true;
+  EXPECT_TRUE(shade::make_lighting_constants(light, constants));
+  LightingState spot = light;
+  spot.lights[0].spot_cutoff_degrees = 30.0f;
+  EXPECT_FALSE(shade::make_lighting_constants(spot, constants));
+  LightingState material = light;
+  material.color_material = true;
+  EXPECT_FALSE(shade::make_lighting_constants(material, constants));
+  LightingState reflection = light;
+  reflection.specular_model = SpecularModel::Phong;
+  EXPECT_FALSE(shade::make_lighting_constants(reflection, constants));
+  LightingState term = light;
+  term.term = LightingTerm::Diffuse;
+  EXPECT_FALSE(shade::make_lighting_constants(term, constants));
+}
+
+}  // namespace
+}  // namespace softgl::vertex
