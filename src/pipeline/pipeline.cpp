@@ -188,7 +188,11 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
                                              : assembly::QuadSplit::AlongV0V2;
   assembly::assemble_primitives(call.primitive, elements, stream.indices, primitives, quad_split);
   stats.primitives_assembled = primitives.size();
-  if (threads > 1) {
+  // More than one thread: the primitives binned to tiles (tiled_draw.hpp). (Bin entries hold
+  // 31-bit primitive numbers: larger draws take the serial loop.) One thread draws them in
+  // order over the whole target: measured faster than one thread's tiles for large triangles
+  // (a 1920x1080 frame of layered triangles: 39 against 55 ms) and no slower for small ones.
+  if (threads > 1 && primitives.size() < (std::size_t{1} << 31)) {
     pipeline::draw_primitives_tiled(ctx, vertices, codes, primitives, threads);
     if (stats_out) *stats_out = stats;
     return;

@@ -5,6 +5,7 @@
 
 #include "assembly/assembly.hpp"
 #include "pipeline/draw_context.hpp"
+#include "raster/triangle_setup.hpp"
 
 namespace softgl::pipeline {
 
@@ -31,6 +32,31 @@ inline int quad_upper_row(int y, int framebuffer_height) {
 
 void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
                    std::span<const VertexCodes> codes, const assembly::Primitive& primitive);
+
+// A triangle set up once for the span loop, drawn in each tile it touches (tiled_draw.cpp):
+// the tiles then read one compact record each instead of the vertices, and the setup is not
+// repeated per tile. It points at the draw's window vertices.
+struct PreparedTriangle {
+  raster::TriangleSetup setup;
+  SpanTriangle span;
+};
+
+// Whether the draw's triangles can be prepared: the half-space rasterizer, the span loop's
+// shading, filled polygons, no culled faces shown.
+bool prepares_triangles(const DrawContext& ctx);
+
+enum class Preparation {
+  Prepared,  // `out` holds the triangle: draw_prepared_triangle in each tile of its bounds
+  Finished,  // nothing to draw (invalid, rejected, culled, degenerate, off the target)
+  General,   // it needs clipping: draw_triangle in each tile, nothing counted yet
+};
+
+// draw_triangle up to the span loop, with the same counts into ctx.primitive_stats.
+Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
+                             std::span<const VertexCodes> codes,
+                             const assembly::Primitive& primitive, PreparedTriangle& out);
+// The prepared triangle's pixels inside ctx.tile_rect.
+void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle);
 // `back_facing`: the line or point is an edge or vertex of a back-facing polygon drawn with
 // glPolygonMode(GL_LINE / GL_POINT), and takes the back colours of two-sided lighting.
 void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,

@@ -12,6 +12,8 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include <algorithm>
+
 #include "pipeline/span_shading.hpp"
 #include "shade/lighting_lanes-inl.hpp"
 
@@ -146,8 +148,15 @@ std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Sp
         target.color + static_cast<std::size_t>(span.y) * target.color_row_length;
     float* depth_row = target.depth + static_cast<std::size_t>(span.y) * target.depth_row_length;
 
-    for (int x = span.x_begin; x < span.x_end; x += static_cast<int>(lanes)) {
-      const FloatMask covered = hn::FirstN(df, static_cast<std::size_t>(span.x_end - x));
+    // Blocks of lanes at multiples of the lane count (SpanTarget): the first starts at or
+    // before x_begin, and its lanes before x_begin are not covered.
+    const int first_block = span.x_begin - (span.x_begin & (static_cast<int>(lanes) - 1));
+    for (int x = first_block; x < span.x_end; x += static_cast<int>(lanes)) {
+      const FloatMask covered =
+          hn::AndNot(hn::FirstN(df, static_cast<std::size_t>(std::max(span.x_begin - x, 0))),
+                     hn::FirstN(df, static_cast<std::size_t>(span.x_end - x)));
+      const bool whole_block =
+          x >= target.writable_x0 && x + static_cast<int>(lanes) <= target.writable_x1;
       const FloatVec offset = hn::Add(hn::Set(df, static_cast<float>(x - w.x0)), lane);
       // weights_at: screen weights, then q_k = s_k / w_k times 1 / (q_0 + q_1 + q_2).
       FloatVec screen[3], perspective[3];
@@ -172,12 +181,17 @@ std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Sp
             hn::Combine(df, quantise_depth(dh, hn::UpperHalf(dh, clamped), state),
                         quantise_depth(dh, hn::LowerHalf(dh, clamped), state));
 #endif
-        const FloatVec stored = hn::MaskedLoad(covered, df, depth_row + x);
+        const FloatVec stored =
+            whole_block ? hn::LoadU(df, depth_row + x) : hn::MaskedLoad(covered, df, depth_row + x);
         pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
-        if (state.depth_write) hn::BlendedStore(quantised, pass, df, depth_row + x);
+        if (state.depth_write && whole_block) {
+          hn::StoreU(hn::IfThenElse(pass, quantised, stored), df, depth_row + x);
+        } else if (state.depth_write) {
+          hn::BlendedStore(quantised, pass, df, depth_row + x);
+        }
       }
 
-      if (hn::AllFalse(df, pass)) continue;  // hidden: nothing to shade (depth before shading)
+      if (t.shading == SpanShading::Phong && hn::AllFalse(df, pass)) continue;
       hn::Vec<PixelTag> packed = flat_color;
       if (t.shading == SpanShading::Phong) {
         packed = phong_color(t, perspective);

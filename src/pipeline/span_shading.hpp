@@ -55,11 +55,18 @@ struct Span {
 
 // Where the loop writes: pixel (x, y) is color[y * color_row_length + x] and
 // depth[y * depth_row_length + x].
+// Columns [writable_x0, writable_x1) are the caller's to write (its tile): the loop reads
+// and writes the depth buffer in whole blocks of lanes aligned to multiples of the lane count
+// (a store forwards to the next load of the same block; the parts of a block two neighbouring
+// triangles write would not forward, and every such load would wait for the store to reach
+// the cache), rewriting the values it read where its triangle does not cover them; blocks
+// that reach outside the writable columns use masked loads and stores instead.
 struct SpanTarget {
   std::uint32_t* color = nullptr;
   std::size_t color_row_length = 0;
   float* depth = nullptr;
   std::size_t depth_row_length = 0;
+  int writable_x0 = 0, writable_x1 = 0;
 };
 
 // Shades every pixel of `spans` (the runs of one triangle). Returns how many passed the depth

@@ -30,6 +30,9 @@ namespace softgl::pipeline {
 namespace {
 
 constexpr std::size_t kChunkPrimitives = 16384;
+// A bin entry with this bit names a prepared triangle of the chunk's records, else a
+// primitive (draws hold fewer than 2^31 primitives: Framebuffer and GL limits).
+constexpr std::uint32_t kRecordBit = 0x80000000u;
 
 #if !SOFTGL_PARALLEL_STD_THREAD
 // One arena per thread count, made once: creating worker threads per draw would cost more
@@ -110,6 +113,29 @@ TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid, std::span<const
           false};
 }
 
+// A tile's records are scattered through its chunks' arrays (the bins hold what touches the
+// tile, in draw order), written long before: loads that always miss the cache unless asked for
+// early. kPrefetchAhead entries ahead covers the time of drawing a small triangle.
+constexpr std::size_t kPrefetchAhead = 4;
+
+void prefetch_record(const PreparedTriangle& record) {
+  const char* bytes = reinterpret_cast<const char*>(&record);
+  for (std::size_t offset = 0; offset < sizeof(PreparedTriangle); offset += 64) {
+    __builtin_prefetch(bytes + offset);
+  }
+}
+
+// The tiles a prepared triangle's candidate pixels (inside the clip rect) fall in.
+TileRange tiles_of_bounds(const TileGrid& grid, const PixelRect& bounds) {
+  const PixelRect& a = grid.area;
+  return {(bounds.x0 - a.x0) / kTileSize,
+          (bounds.y0 - a.y0) / kTileSize,
+          (bounds.x1 - 1 - a.x0) / kTileSize + 1,
+          (bounds.y1 - 1 - a.y0) / kTileSize + 1,
+          false,
+          false};
+}
+
 void dispatch(DrawContext& ctx, std::span<const ClipVertex> vertices,
               std::span<const VertexCodes> codes, const assembly::Primitive& p) {
   switch (p.count) {
@@ -170,34 +196,59 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   const std::size_t chunks = (primitives.size() + kChunkPrimitives - 1) / kChunkPrimitives;
 
   // Pass 1: bins[chunk * tiles + tile] lists the chunk's primitives that may touch the tile;
-  // owner[primitive] is the first of its tiles, the one that counts it.
+  // owner[primitive] is the first of its tiles, the one that counts it. A triangle the span
+  // loop draws is set up here, once (prepare_triangle), into the chunk's records, and its bin
+  // entries name the record (kRecordBit) instead of the primitive.
   // Kept by the calling thread between draws, cleared with their capacity kept (named through
   // plain references: in the worker threads' lambdas a thread_local would be their own).
   thread_local std::vector<std::vector<std::uint32_t>> kept_bins;
   thread_local std::vector<std::uint32_t> kept_owner;
+  thread_local std::vector<std::vector<PreparedTriangle>> kept_records;
   std::vector<std::vector<std::uint32_t>>& bins = kept_bins;
   std::vector<std::uint32_t>& owner = kept_owner;
+  std::vector<std::vector<PreparedTriangle>>& records = kept_records;
   if (bins.size() < chunks * tiles) bins.resize(chunks * tiles);
   for (std::size_t b = 0; b < chunks * tiles; ++b) bins[b].clear();
   owner.assign(primitives.size(), UINT32_MAX);
-  std::vector<std::uint64_t> rejected(chunks, 0);
+  const bool prepare = prepares_triangles(ctx);
+  if (prepare && records.size() < chunks) records.resize(chunks);
+  std::vector<DrawStats> chunk_stats(chunks);
   parallel_for_range(chunks, 1, threads, [&](std::size_t first, std::size_t last) {
     for (std::size_t chunk = first; chunk < last; ++chunk) {
-      const std::size_t end = std::min(primitives.size(), (chunk + 1) * kChunkPrimitives);
-      for (std::size_t i = chunk * kChunkPrimitives; i < end; ++i) {
+      const std::size_t begin = chunk * kChunkPrimitives;
+      const std::size_t end = std::min(primitives.size(), begin + kChunkPrimitives);
+      DrawContext counting(ctx.state, ctx.target, chunk_stats[chunk]);
+      static_cast<DrawConstants&>(counting) = ctx;
+      std::vector<PreparedTriangle>* chunk_records = prepare ? &records[chunk] : nullptr;
+      if (chunk_records != nullptr && chunk_records->size() < end - begin) {
+        chunk_records->resize(end - begin);  // once: kept, and overwritten, by later draws
+      }
+      std::uint32_t prepared = 0;
+      const auto add_to_tiles = [&](const TileRange& r, std::uint32_t entry) {
+        for (int ty = r.ty0; ty < r.ty1; ++ty) {
+          for (int tx = r.tx0; tx < r.tx1; ++tx) {
+            bins[chunk * tiles + static_cast<std::size_t>(ty * grid.columns + tx)].push_back(entry);
+          }
+        }
+      };
+      for (std::size_t i = begin; i < end; ++i) {
+        if (chunk_records != nullptr && primitives[i].count == 3) {
+          PreparedTriangle& record = (*chunk_records)[prepared];
+          const Preparation p = prepare_triangle(counting, vertices, codes, primitives[i], record);
+          if (p == Preparation::Finished) continue;
+          if (p == Preparation::Prepared) {
+            add_to_tiles(tiles_of_bounds(grid, record.setup.bounds), kRecordBit | prepared++);
+            continue;
+          }
+        }
         const TileRange r = tiles_of(ctx, grid, codes, primitives[i]);
         if (r.skipped) continue;
         if (r.rejected) {
-          ++rejected[chunk];  // counted here, as the serial loop counts it in the stage
+          ++chunk_stats[chunk].primitives_trivially_rejected;  // as the serial loop counts it
           continue;
         }
         owner[i] = static_cast<std::uint32_t>(r.ty0 * grid.columns + r.tx0);
-        for (int ty = r.ty0; ty < r.ty1; ++ty) {
-          for (int tx = r.tx0; tx < r.tx1; ++tx) {
-            bins[chunk * tiles + static_cast<std::size_t>(ty * grid.columns + tx)].push_back(
-                static_cast<std::uint32_t>(i));
-          }
-        }
+        add_to_tiles(r, static_cast<std::uint32_t>(i));
       }
     }
   });
@@ -212,15 +263,24 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       static_cast<DrawConstants&>(t) = ctx;  // everything the draw decided, then the tile
       t.tile_rect = grid.tile(static_cast<int>(tile));
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
-        for (const std::uint32_t i : bins[chunk * tiles + tile]) {
-          t.primitive_stats = owner[i] == tile ? &tile_stats[tile] : &not_counted;
-          dispatch(t, vertices, codes, primitives[i]);
+        const std::vector<std::uint32_t>& bin = bins[chunk * tiles + tile];
+        for (std::size_t k = 0; k < bin.size(); ++k) {
+          const std::uint32_t entry = bin[k];
+          if (k + kPrefetchAhead < bin.size() && (bin[k + kPrefetchAhead] & kRecordBit)) {
+            prefetch_record(records[chunk][bin[k + kPrefetchAhead] & ~kRecordBit]);
+          }
+          if (entry & kRecordBit) {
+            draw_prepared_triangle(t, records[chunk][entry & ~kRecordBit]);
+            continue;
+          }
+          t.primitive_stats = owner[entry] == tile ? &tile_stats[tile] : &not_counted;
+          dispatch(t, vertices, codes, primitives[entry]);
         }
       }
     }
   });
 
-  for (const std::uint64_t n : rejected) ctx.stats.primitives_trivially_rejected += n;
+  for (const DrawStats& s : chunk_stats) ctx.stats += s;
   for (const DrawStats& s : tile_stats) ctx.stats += s;
 }
 

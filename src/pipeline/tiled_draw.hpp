@@ -1,6 +1,7 @@
 #pragma once
-// The threaded form of a draw's primitive loop: primitives binned to screen tiles, tiles drawn
-// in parallel, each drawing its primitives in draw order (docs/ARCHITECTURE.md "Threads").
+// The tiled form of a draw's primitive loop: primitives binned to screen tiles (triangles of
+// the span loop set up once, as they are binned), tiles drawn in parallel, each drawing its
+// primitives in draw order (docs/ARCHITECTURE.md "Threads").
 #include <functional>
 #include <span>
 

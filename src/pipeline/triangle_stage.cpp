@@ -108,13 +108,62 @@ float level_of_detail_at(const raster::TriangleSetup& t, const PixelWeights& w,
   return texture::level_of_detail(texture, d);
 }
 
-// The fast path of fill_triangle (DrawContext::fast_spans, fast_phong): the covered runs of
-// each row through the SIMD span loop (span_shading.hpp), which computes per pixel what
-// fill_triangle, weights_at, process_fragment and pack_rgba8 compute. `s` comes with its
-// shading filled in; the rest is the triangle's. The runs come from the half-space edges, or
-// for Phong under the textbook rasterizer from the scanline fill (the loop's lighting is its
-// own, so both rasterizers shade Phong with it and stay identical).
-void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t, SpanTriangle& s) {
+// The fast path of fill_triangle (DrawContext::fast_spans, DrawContext::phong): the covered
+// runs of each row through the SIMD span loop (span_shading.hpp), which computes per pixel
+// what fill_triangle, weights_at, process_fragment and pack_rgba8 compute. The runs come from
+// the half-space edges, or for Phong under the textbook rasterizer from the scanline fill (the
+// loop's lighting is its own, so both rasterizers shade Phong with it and stay identical).
+// In three parts, so that a tiled draw can set a triangle up once for all its tiles
+// (prepare_triangle): the shading (span_shading_of), the geometry (span_geometry_of) and the
+// runs inside the context's tile (shade_covered_spans).
+
+// The shading of the triangle: flat (`colors` null: `flat_color` everywhere) or Gouraud
+// (`colors` interpolated); for Phong the side lit is the back under two-sided lighting of a
+// back-facing triangle, with its normal flipped (shade::shade_phong).
+void span_colors_of(const raster::TriangleSetup& t, glm::vec4 Varyings::*colors,
+                    const glm::vec4& flat_color, SpanTriangle& s) {
+  s.shading = colors != nullptr ? SpanShading::Gouraud : SpanShading::Flat;
+  if (colors != nullptr) {
+    for (int k = 0; k < 3; ++k) s.color[k] = t.vertex[k]->varyings.*colors;
+  }
+  s.flat_color = pack_rgba8(flat_color);
+}
+
+void span_phong_of(const DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing,
+                   SpanTriangle& s) {
+  s.shading = SpanShading::Phong;
+  for (int k = 0; k < 3; ++k) {
+    s.eye_position[k] = t.vertex[k]->varyings.eye_position;
+    s.eye_normal[k] = t.vertex[k]->varyings.eye_normal;
+  }
+  s.lighting = ctx.phong;
+  const bool back = !front_facing && ctx.state.light.two_sided;
+  s.side = back ? 1 : 0;
+  s.flip_normal = back;
+}
+
+// Whether fill_shaded_triangle takes the span loop for the draw's state, and its shading.
+bool spans_shade(const DrawContext& ctx) {
+  const ShadingModel shading = ctx.state.shading;
+  return (ctx.phong != nullptr && shading == ShadingModel::Phong) ||
+         (ctx.fast_spans && shading != ShadingModel::Phong);
+}
+
+void span_shading_of(const DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing,
+                     const glm::vec4& flat_color, SpanTriangle& s) {
+  switch (ctx.state.shading) {
+    case ShadingModel::Phong:
+      return span_phong_of(ctx, t, front_facing, s);
+    case ShadingModel::Gouraud:
+      return span_colors_of(t, front_facing ? &Varyings::front_color : &Varyings::back_color,
+                            flat_color, s);
+    case ShadingModel::Flat:
+      return span_colors_of(t, nullptr, flat_color, s);
+  }
+}
+
+// The triangle's weights, 1/w, depth plane and polygon offset; counts it as rasterized.
+void span_geometry_of(DrawContext& ctx, const raster::TriangleSetup& t, SpanTriangle& s) {
   s.weights = t.weights;
   for (int k = 0; k < 3; ++k) s.inv_w[k] = t.vertex[k]->inv_w;
   s.z0 = t.vertex[0]->z;
@@ -122,6 +171,10 @@ void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t, SpanT
   s.dz2 = t.vertex[2]->z - s.z0;
   s.depth_offset = ctx.state.polygon_offset_fill ? polygon_offset(ctx.state, t) : 0.0f;
   ++ctx.primitive_stats->triangles_rasterized;
+}
+
+// The covered runs of the triangle inside the context's tile, through the span loop.
+void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const SpanTriangle& s) {
   std::vector<Span>& spans = ctx.spans;
   spans.clear();
   std::uint64_t fragments = 0;
@@ -135,39 +188,25 @@ void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t, SpanT
     raster::for_each_covered_span(t, ctx.tile_rect, add_span);
   }
   if (spans.empty()) return;
-  const SpanTarget target{ctx.target.color_data(),
-                          static_cast<std::size_t>(ctx.target.row_length()),
-                          ctx.target.depth_data(), static_cast<std::size_t>(ctx.target.width())};
+  const SpanTarget target{
+      ctx.target.color_data(), static_cast<std::size_t>(ctx.target.row_length()),
+      ctx.target.depth_data(), static_cast<std::size_t>(ctx.target.width()),
+      ctx.tile_rect.x0,        ctx.tile_rect.x1};
   ctx.stats.fragments_generated += fragments;
   ctx.stats.fragments_passed_depth +=
       shade_spans(ctx.span_state, s, spans.data(), spans.size(), target);
+}
+
+void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t, SpanTriangle& s) {
+  span_geometry_of(ctx, t, s);
+  shade_covered_spans(ctx, t, s);
 }
 
 // Flat (`colors` null: `flat_color` everywhere) or Gouraud (`colors` interpolated) spans.
 void fill_colored_spans(DrawContext& ctx, const raster::TriangleSetup& t,
                         glm::vec4 Varyings::*colors, const glm::vec4& flat_color) {
   SpanTriangle s;
-  s.shading = colors != nullptr ? SpanShading::Gouraud : SpanShading::Flat;
-  if (colors != nullptr) {
-    for (int k = 0; k < 3; ++k) s.color[k] = t.vertex[k]->varyings.*colors;
-  }
-  s.flat_color = pack_rgba8(flat_color);
-  fill_triangle_spans(ctx, t, s);
-}
-
-// Phong spans: the side lit is the back under two-sided lighting of a back-facing triangle,
-// with its normal flipped (shade::shade_phong).
-void fill_phong_spans(DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing) {
-  SpanTriangle s;
-  s.shading = SpanShading::Phong;
-  for (int k = 0; k < 3; ++k) {
-    s.eye_position[k] = t.vertex[k]->varyings.eye_position;
-    s.eye_normal[k] = t.vertex[k]->varyings.eye_normal;
-  }
-  s.lighting = ctx.phong;
-  const bool back = !front_facing && ctx.state.light.two_sided;
-  s.side = back ? 1 : 0;
-  s.flip_normal = back;
+  span_colors_of(t, colors, flat_color, s);
   fill_triangle_spans(ctx, t, s);
 }
 
@@ -205,16 +244,10 @@ void fill_finished_triangle(DrawContext& ctx, const raster::TriangleSetup& t, Sh
 void fill_shaded_triangle(DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing,
                           const glm::vec4& flat_color, const glm::vec3& flat_secondary) {
   const DrawState& state = ctx.state;
-  if (ctx.phong != nullptr && state.shading == ShadingModel::Phong) {
-    fill_phong_spans(ctx, t, front_facing);
-    return;
-  }
-  if (ctx.fast_spans && state.shading != ShadingModel::Phong) {
-    fill_colored_spans(ctx, t,
-                       state.shading == ShadingModel::Gouraud
-                           ? (front_facing ? &Varyings::front_color : &Varyings::back_color)
-                           : nullptr,
-                       flat_color);
+  if (spans_shade(ctx)) {
+    SpanTriangle s;
+    span_shading_of(ctx, t, front_facing, flat_color, s);
+    fill_triangle_spans(ctx, t, s);
     return;
   }
   switch (state.shading) {
@@ -345,6 +378,55 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
                            shade::facing_secondary(provoking, front_facing));
     }
   }
+}
+
+bool prepares_triangles(const DrawContext& ctx) {
+  const DrawState& state = ctx.state;
+  return state.raster == RasterMethod::HalfSpace && spans_shade(ctx) && !state.show_culled_as &&
+         state.polygon_mode_front == PolygonMode::Fill &&
+         state.polygon_mode_back == PolygonMode::Fill;
+}
+
+// draw_triangle's stages up to the span loop, for a triangle inside the guard band, in the
+// same order with the same counts.
+Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
+                             std::span<const VertexCodes> codes,
+                             const assembly::Primitive& primitive, PreparedTriangle& out) {
+  const std::uint32_t* ids = primitive.v;
+  const VertexCodes &ca = codes[ids[0]], &cb = codes[ids[1]], &cc = codes[ids[2]];
+  if (!ca.valid || !cb.valid || !cc.valid) return Preparation::Finished;
+  if ((ca.view_volume & cb.view_volume & cc.view_volume) || (ca.user & cb.user & cc.user)) {
+    ++ctx.primitive_stats->primitives_trivially_rejected;
+    return Preparation::Finished;
+  }
+  if ((ca.guard_band | cb.guard_band | cc.guard_band | ca.user | cb.user | cc.user) != 0) {
+    return Preparation::General;  // clipping: draw_triangle, tile by tile
+  }
+  ++ctx.primitive_stats->primitives_trivially_accepted;
+  if (!ca.windowed || !cb.windowed || !cc.windowed) return Preparation::Finished;
+  const WindowVertex* corners[3] = {&ctx.window_vertices[ids[0]], &ctx.window_vertices[ids[1]],
+                                    &ctx.window_vertices[ids[2]]};
+  const std::array<glm::vec2, 3> window_xy{corners[0]->xy, corners[1]->xy, corners[2]->xy};
+  const double area = cull::twice_signed_area(std::span(window_xy.data(), 3));
+  if (area == 0.0) return Preparation::Finished;
+  const bool front_facing = cull::is_front_facing(area, ctx.state.front_face);
+  if (cull::is_culled(front_facing, ctx.state.cull)) {
+    ++ctx.primitive_stats->triangles_culled;
+    return Preparation::Finished;
+  }
+  if (!raster::setup_triangle(*corners[0], *corners[1], *corners[2], ctx.clip_rect, out.setup)) {
+    return Preparation::Finished;
+  }
+  out.span = SpanTriangle{};
+  const Varyings& provoking = vertices[primitive.provoking].varyings;
+  span_shading_of(ctx, out.setup, front_facing, shade::facing_color(provoking, front_facing),
+                  out.span);
+  span_geometry_of(ctx, out.setup, out.span);
+  return Preparation::Prepared;
+}
+
+void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle) {
+  shade_covered_spans(ctx, triangle.setup, triangle.span);
 }
 
 }  // namespace softgl::pipeline
