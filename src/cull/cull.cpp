@@ -9,7 +9,7 @@ double twice_signed_area(std::span<const glm::vec2> polygon) {
   const std::size_t n = polygon.size();
   for (std::size_t i = 0; i < n; ++i) {
     const glm::dvec2 p(polygon[i]);
-    const glm::dvec2 q(polygon[(i + 1) % n]);
+    const glm::dvec2 q(polygon[i + 1 < n ? i + 1 : 0]);  // no division per edge
     sum += p.x * q.y - q.x * p.y;
   }
   return sum;

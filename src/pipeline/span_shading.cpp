@@ -114,106 +114,180 @@ HWY_INLINE hn::Vec<PixelTag> phong_color(const SpanTriangle& t, const FloatVec p
 }
 
 // Helpers are forced inline: vectors passed to an out-of-line call go through memory.
-std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Span* spans,
-                         std::size_t count, const SpanTarget& target) {
+
+// What every block of one triangle shares, as vectors, made once per triangle.
+struct BlockConstants {
+  FloatVec lane;  // 0, 1, 2, ...: the lane's column from the block's first
+  FloatVec dx[3], inv_w[3];
+  FloatVec z0, dz1, dz2, depth_offset;
+  FloatVec color[3][4];
+  hn::Vec<PixelTag> write_mask, flat_color;
+};
+
+HWY_INLINE BlockConstants block_constants(const SpanState& state, const SpanTriangle& t) {
+  const FloatTag df;
+  const PixelTag du;
+  BlockConstants c;
+  c.lane = hn::Iota(df, 0.0f);
+  for (int k = 0; k < 3; ++k) {
+    c.dx[k] = hn::Set(df, t.weights.dx[k]);
+    c.inv_w[k] = hn::Set(df, t.inv_w[k]);
+  }
+  c.z0 = hn::Set(df, t.z0);
+  c.dz1 = hn::Set(df, t.dz1);
+  c.dz2 = hn::Set(df, t.dz2);
+  c.depth_offset = hn::Set(df, t.depth_offset);
+  for (int k = 0; k < 3; ++k) {
+    for (int ch = 0; ch < 4; ++ch) c.color[k][ch] = hn::Set(df, t.color[k][ch]);
+  }
+  c.write_mask = hn::Set(du, state.write_mask);
+  c.flat_color = hn::Set(du, t.flat_color);
+  return c;
+}
+
+// One block of lanes of row y from column x: the `covered` lanes weighted, depth-tested,
+// shaded and written. `row` holds the weights' row parts (WeightPlanes::row_part) of y;
+// `whole_block`: the block lies in the writable columns (SpanTarget). Returns how many lanes
+// passed the depth test.
+HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t,
+                                   const BlockConstants& c, const FloatVec row[3], int x,
+                                   FloatMask covered, bool whole_block, std::uint32_t* color_row,
+                                   float* depth_row) {
   const FloatTag df;
   [[maybe_unused]] const HalfTag dh;  // unused by the one-lane scalar target
   const PixelTag du;
-  const std::size_t lanes = hn::Lanes(df);
-
-  const raster::WeightPlanes& w = t.weights;
-  const FloatVec lane = hn::Iota(df, 0.0f);  // x - x_begin of each lane
-  FloatVec dx[3], inv_w[3];
-  for (int k = 0; k < 3; ++k) {
-    dx[k] = hn::Set(df, w.dx[k]);
-    inv_w[k] = hn::Set(df, t.inv_w[k]);
-  }
-  const FloatVec z0 = hn::Set(df, t.z0), dz1 = hn::Set(df, t.dz1), dz2 = hn::Set(df, t.dz2);
-  const FloatVec depth_offset = hn::Set(df, t.depth_offset);
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-  FloatVec color[3][4];
+  const FloatVec offset = hn::Add(hn::Set(df, static_cast<float>(x - t.weights.x0)), c.lane);
+  // weights_at: screen weights, then q_k = s_k / w_k times 1 / (q_0 + q_1 + q_2).
+  FloatVec screen[3], perspective[3];
   for (int k = 0; k < 3; ++k) {
-    for (int c = 0; c < 4; ++c) color[k][c] = hn::Set(df, t.color[k][c]);
+    screen[k] = hn::Add(row[k], hn::Mul(c.dx[k], offset));
+    perspective[k] = hn::Mul(screen[k], c.inv_w[k]);
   }
-  const hn::Vec<PixelTag> write_mask = hn::Set(du, state.write_mask);
-  const hn::Vec<PixelTag> flat_color = hn::Set(du, t.flat_color);
-  std::uint64_t passed = 0;
+  const FloatVec inv_sum =
+      hn::Div(one, hn::Add(hn::Add(perspective[0], perspective[1]), perspective[2]));
+  for (int k = 0; k < 3; ++k) perspective[k] = hn::Mul(perspective[k], inv_sum);
 
+  FloatMask pass = covered;
+  if (state.depth_test) {
+    // fill_triangle's depth, then depth_passes (clamp, quantise, test, write).
+    FloatVec z = hn::Add(c.z0, hn::Mul(screen[1], c.dz1));
+    z = hn::Add(hn::Add(z, hn::Mul(screen[2], c.dz2)), c.depth_offset);
+    const FloatVec clamped = hn::IfThenElse(hn::IsNaN(z), zero, hn::Min(hn::Max(z, zero), one));
+#if HWY_TARGET == HWY_SCALAR
+    const FloatVec quantised = quantise_depth(df, clamped, state);
+#else
+    const FloatVec quantised =
+        hn::Combine(df, quantise_depth(dh, hn::UpperHalf(dh, clamped), state),
+                    quantise_depth(dh, hn::LowerHalf(dh, clamped), state));
+#endif
+    const FloatVec stored =
+        whole_block ? hn::LoadU(df, depth_row + x) : hn::MaskedLoad(covered, df, depth_row + x);
+    pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
+    if (state.depth_write && whole_block) {
+      hn::StoreU(hn::IfThenElse(pass, quantised, stored), df, depth_row + x);
+    } else if (state.depth_write) {
+      hn::BlendedStore(quantised, pass, df, depth_row + x);
+    }
+  }
+
+  // Hidden blocks skip Phong's lighting; for flat and Gouraud the branch costs more than the
+  // shading it would skip.
+  if (t.shading == SpanShading::Phong && hn::AllFalse(df, pass)) return 0;
+  hn::Vec<PixelTag> packed = c.flat_color;
+  if (t.shading == SpanShading::Phong) {
+    packed = phong_color(t, perspective);
+  } else if (t.shading == SpanShading::Gouraud) {
+    packed = hn::Zero(du);
+    for (int ch = 0; ch < 4; ++ch) {
+      // interpolate: (p0 c0 + p1 c1) + p2 c2
+      const FloatVec value = hn::Add(
+          hn::Add(hn::Mul(perspective[0], c.color[0][ch]), hn::Mul(perspective[1], c.color[1][ch])),
+          hn::Mul(perspective[2], c.color[2][ch]));
+      packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(value), 8 * ch));
+    }
+  }
+  const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
+  if (state.write_mask != 0xFFFFFFFFu) {
+    const hn::Vec<PixelTag> old = hn::MaskedLoad(write, du, color_row + x);
+    packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
+  }
+  hn::BlendedStore(packed, write, du, color_row + x);
+  return hn::CountTrue(df, pass);
+}
+
+// The block of lanes holding column x: blocks start at multiples of the lane count
+// (SpanTarget).
+HWY_INLINE int block_start(int x, std::size_t lanes) {
+  return x - (x & (static_cast<int>(lanes) - 1));
+}
+
+std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Span* spans,
+                         std::size_t count, const SpanTarget& target) {
+  const FloatTag df;
+  const std::size_t lanes = hn::Lanes(df);
+  const BlockConstants c = block_constants(state, t);
+  std::uint64_t passed = 0;
   for (std::size_t n = 0; n < count; ++n) {
     const Span& span = spans[n];
     // WeightPlanes::at: (base + dy (y - y0)) + dx (x - x0), the row's part once.
     FloatVec row[3];
-    for (int k = 0; k < 3; ++k) row[k] = hn::Set(df, w.row_part(k, span.y));
+    for (int k = 0; k < 3; ++k) row[k] = hn::Set(df, t.weights.row_part(k, span.y));
     std::uint32_t* color_row =
         target.color + static_cast<std::size_t>(span.y) * target.color_row_length;
     float* depth_row = target.depth + static_cast<std::size_t>(span.y) * target.depth_row_length;
-
-    // Blocks of lanes at multiples of the lane count (SpanTarget): the first starts at or
-    // before x_begin, and its lanes before x_begin are not covered.
-    const int first_block = span.x_begin - (span.x_begin & (static_cast<int>(lanes) - 1));
-    for (int x = first_block; x < span.x_end; x += static_cast<int>(lanes)) {
+    // The lanes of the first block before x_begin are not covered.
+    for (int x = block_start(span.x_begin, lanes); x < span.x_end; x += static_cast<int>(lanes)) {
       const FloatMask covered =
           hn::AndNot(hn::FirstN(df, static_cast<std::size_t>(std::max(span.x_begin - x, 0))),
                      hn::FirstN(df, static_cast<std::size_t>(span.x_end - x)));
       const bool whole_block =
           x >= target.writable_x0 && x + static_cast<int>(lanes) <= target.writable_x1;
-      const FloatVec offset = hn::Add(hn::Set(df, static_cast<float>(x - w.x0)), lane);
-      // weights_at: screen weights, then q_k = s_k / w_k times 1 / (q_0 + q_1 + q_2).
-      FloatVec screen[3], perspective[3];
-      for (int k = 0; k < 3; ++k) {
-        screen[k] = hn::Add(row[k], hn::Mul(dx[k], offset));
-        perspective[k] = hn::Mul(screen[k], inv_w[k]);
-      }
-      const FloatVec inv_sum =
-          hn::Div(one, hn::Add(hn::Add(perspective[0], perspective[1]), perspective[2]));
-      for (int k = 0; k < 3; ++k) perspective[k] = hn::Mul(perspective[k], inv_sum);
-
-      FloatMask pass = covered;
-      if (state.depth_test) {
-        // fill_triangle's depth, then depth_passes (clamp, quantise, test, write).
-        FloatVec z = hn::Add(z0, hn::Mul(screen[1], dz1));
-        z = hn::Add(hn::Add(z, hn::Mul(screen[2], dz2)), depth_offset);
-        const FloatVec clamped = hn::IfThenElse(hn::IsNaN(z), zero, hn::Min(hn::Max(z, zero), one));
-#if HWY_TARGET == HWY_SCALAR
-        const FloatVec quantised = quantise_depth(df, clamped, state);
-#else
-        const FloatVec quantised =
-            hn::Combine(df, quantise_depth(dh, hn::UpperHalf(dh, clamped), state),
-                        quantise_depth(dh, hn::LowerHalf(dh, clamped), state));
-#endif
-        const FloatVec stored =
-            whole_block ? hn::LoadU(df, depth_row + x) : hn::MaskedLoad(covered, df, depth_row + x);
-        pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
-        if (state.depth_write && whole_block) {
-          hn::StoreU(hn::IfThenElse(pass, quantised, stored), df, depth_row + x);
-        } else if (state.depth_write) {
-          hn::BlendedStore(quantised, pass, df, depth_row + x);
-        }
-      }
-
-      if (t.shading == SpanShading::Phong && hn::AllFalse(df, pass)) continue;
-      hn::Vec<PixelTag> packed = flat_color;
-      if (t.shading == SpanShading::Phong) {
-        packed = phong_color(t, perspective);
-      } else if (t.shading == SpanShading::Gouraud) {
-        packed = hn::Zero(du);
-        for (int c = 0; c < 4; ++c) {
-          // interpolate: (p0 c0 + p1 c1) + p2 c2
-          const FloatVec value = hn::Add(
-              hn::Add(hn::Mul(perspective[0], color[0][c]), hn::Mul(perspective[1], color[1][c])),
-              hn::Mul(perspective[2], color[2][c]));
-          packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(value), 8 * c));
-        }
-      }
-      const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
-      if (state.write_mask != 0xFFFFFFFFu) {
-        const hn::Vec<PixelTag> old = hn::MaskedLoad(write, du, color_row + x);
-        packed = hn::Or(hn::AndNot(write_mask, old), hn::And(packed, write_mask));
-      }
-      hn::BlendedStore(packed, write, du, color_row + x);
-      passed += hn::CountTrue(df, pass);
+      passed += shade_block(state, t, c, row, x, covered, whole_block, color_row, depth_row);
     }
   }
+  return passed;
+}
+
+std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
+                                 const SmallTriangleEdges& e, const SpanTarget& target,
+                                 std::uint64_t* fragments) {
+  const FloatTag df;
+  const Int32Tag di;
+  const std::size_t lanes = hn::Lanes(df);
+  const BlockConstants c = block_constants(state, t);
+  const hn::Vec<Int32Tag> lane = hn::Iota(di, 0);
+  hn::Vec<Int32Tag> step_x[3];
+  for (int i = 0; i < 3; ++i) step_x[i] = hn::Set(di, e.step_x[i]);
+  std::int32_t row_edge[3] = {e.origin[0], e.origin[1], e.origin[2]};
+  std::uint64_t passed = 0, generated = 0;
+  for (int y = e.y0; y < e.y1; ++y) {
+    FloatVec row[3];
+    for (int k = 0; k < 3; ++k) row[k] = hn::Set(df, t.weights.row_part(k, y));
+    std::uint32_t* color_row = target.color + static_cast<std::size_t>(y) * target.color_row_length;
+    float* depth_row = target.depth + static_cast<std::size_t>(y) * target.depth_row_length;
+    for (int x = block_start(e.x0, lanes); x < e.x1; x += static_cast<int>(lanes)) {
+      // The exact edge tests (raster::for_each_covered_pixel) of the block's columns: covered
+      // where all three biased edge values are >= 0, i.e. their OR has a clear sign bit.
+      const hn::Vec<Int32Tag> column = hn::Add(hn::Set(di, x - e.x0), lane);
+      hn::Vec<Int32Tag> any_negative = hn::Zero(di);
+      for (int i = 0; i < 3; ++i) {
+        any_negative =
+            hn::Or(any_negative, hn::Add(hn::Set(di, row_edge[i]), hn::Mul(step_x[i], column)));
+      }
+      const FloatMask inside = hn::RebindMask(df, any_negative > hn::Set(di, -1));
+      const FloatMask covered = hn::And(
+          inside, hn::AndNot(hn::FirstN(df, static_cast<std::size_t>(std::max(e.x0 - x, 0))),
+                             hn::FirstN(df, static_cast<std::size_t>(e.x1 - x))));
+      if (hn::AllFalse(df, covered)) continue;
+      generated += hn::CountTrue(df, covered);
+      const bool whole_block =
+          x >= target.writable_x0 && x + static_cast<int>(lanes) <= target.writable_x1;
+      passed += shade_block(state, t, c, row, x, covered, whole_block, color_row, depth_row);
+    }
+    for (int i = 0; i < 3; ++i) row_edge[i] += e.step_y[i];
+  }
+  *fragments = generated;
   return passed;
 }
 
@@ -224,10 +298,17 @@ HWY_AFTER_NAMESPACE();
 namespace softgl::pipeline {
 
 HWY_EXPORT(ShadeSpans);
+HWY_EXPORT(ShadeSmallTriangle);
 
 std::uint64_t shade_spans(const SpanState& state, const SpanTriangle& triangle, const Span* spans,
                           std::size_t count, const SpanTarget& target) {
   return HWY_DYNAMIC_DISPATCH(ShadeSpans)(state, triangle, spans, count, target);
+}
+
+std::uint64_t shade_small_triangle(const SpanState& state, const SpanTriangle& triangle,
+                                   const SmallTriangleEdges& edges, const SpanTarget& target,
+                                   std::uint64_t* fragments) {
+  return HWY_DYNAMIC_DISPATCH(ShadeSmallTriangle)(state, triangle, edges, target, fragments);
 }
 
 }  // namespace softgl::pipeline

@@ -69,6 +69,26 @@ struct SpanTarget {
   int writable_x0 = 0, writable_x1 = 0;
 };
 
+// A triangle small enough for the loop to test its coverage itself, lanes at a time, instead
+// of taking runs: both sides of the snapped vertices' bounding box at most
+// kSmallTriangleSize pixels. x0..x1, y0..y1: the pixels to test (the candidate pixels inside
+// the caller's tile); origin: the three edge functions at the centre of pixel (x0, y0),
+// biased by the tie rule (covered where all three are >= 0: raster::EdgeWalk); step_x and
+// step_y: their changes per pixel. For such a box every edge value at a centre the loop
+// tests, and every step, is below 2^27 in magnitude: exact in 32 bits.
+inline constexpr int kSmallTriangleSize = 16;
+struct SmallTriangleEdges {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  std::int32_t origin[3] = {}, step_x[3] = {}, step_y[3] = {};
+};
+
+// Shades every covered pixel of a small triangle: the same pixels, with the same values, as
+// shade_spans on its runs. Returns how many passed the depth test; *fragments: how many were
+// covered.
+std::uint64_t shade_small_triangle(const SpanState& state, const SpanTriangle& triangle,
+                                   const SmallTriangleEdges& edges, const SpanTarget& target,
+                                   std::uint64_t* fragments);
+
 // Shades every pixel of `spans` (the runs of one triangle). Returns how many passed the depth
 // test.
 std::uint64_t shade_spans(const SpanState& state, const SpanTriangle& triangle, const Span* spans,

@@ -125,8 +125,11 @@ void span_colors_of(const raster::TriangleSetup& t, glm::vec4 Varyings::*colors,
   s.shading = colors != nullptr ? SpanShading::Gouraud : SpanShading::Flat;
   if (colors != nullptr) {
     for (int k = 0; k < 3; ++k) s.color[k] = t.vertex[k]->varyings.*colors;
+  } else {
+    // Read only for flat shading: `flat_color` is the provoking vertex's, one cache miss in
+    // the draw's vertices away that Gouraud triangles need not pay.
+    s.flat_color = pack_rgba8(flat_color);
   }
-  s.flat_color = pack_rgba8(flat_color);
 }
 
 void span_phong_of(const DrawContext& ctx, const raster::TriangleSetup& t, bool front_facing,
@@ -173,8 +176,37 @@ void span_geometry_of(DrawContext& ctx, const raster::TriangleSetup& t, SpanTria
   ++ctx.primitive_stats->triangles_rasterized;
 }
 
-// The covered runs of the triangle inside the context's tile, through the span loop.
+// Both sides of the snapped vertices' bounding box within kSmallTriangleSize pixels.
+bool is_small(const raster::TriangleSetup& t) {
+  constexpr std::int64_t kLimit = std::int64_t{kSmallTriangleSize} * raster::kSubpixelScale;
+  return std::max({t.x[0], t.x[1], t.x[2]}) - std::min({t.x[0], t.x[1], t.x[2]}) <= kLimit &&
+         std::max({t.y[0], t.y[1], t.y[2]}) - std::min({t.y[0], t.y[1], t.y[2]}) <= kLimit;
+}
+
+// The covered runs of the triangle inside the context's tile, through the span loop; a small
+// triangle of the half-space rasterizer through its coverage test in lanes instead
+// (shade_small_triangle: no runs to find, a few lanes of rows at once).
 void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const SpanTriangle& s) {
+  const SpanTarget target{
+      ctx.target.color_data(), static_cast<std::size_t>(ctx.target.row_length()),
+      ctx.target.depth_data(), static_cast<std::size_t>(ctx.target.width()),
+      ctx.tile_rect.x0,        ctx.tile_rect.x1};
+  if (ctx.state.raster == RasterMethod::HalfSpace && is_small(t)) {
+    const PixelRect r = raster::intersect(t.bounds, ctx.tile_rect);
+    if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
+    const raster::EdgeWalk walk(t, r);
+    SmallTriangleEdges edges{r.x0, r.y0, r.x1, r.y1, {}, {}, {}};
+    for (int i = 0; i < 3; ++i) {  // exact in 32 bits for a small triangle (span_shading.hpp)
+      edges.origin[i] = static_cast<std::int32_t>(walk.row[i]);
+      edges.step_x[i] = static_cast<std::int32_t>(walk.step_x[i]);
+      edges.step_y[i] = static_cast<std::int32_t>(walk.step_y[i]);
+    }
+    std::uint64_t fragments = 0;
+    ctx.stats.fragments_passed_depth +=
+        shade_small_triangle(ctx.span_state, s, edges, target, &fragments);
+    ctx.stats.fragments_generated += fragments;
+    return;
+  }
   std::vector<Span>& spans = ctx.spans;
   spans.clear();
   std::uint64_t fragments = 0;
@@ -188,10 +220,6 @@ void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const
     raster::for_each_covered_span(t, ctx.tile_rect, add_span);
   }
   if (spans.empty()) return;
-  const SpanTarget target{
-      ctx.target.color_data(), static_cast<std::size_t>(ctx.target.row_length()),
-      ctx.target.depth_data(), static_cast<std::size_t>(ctx.target.width()),
-      ctx.tile_rect.x0,        ctx.tile_rect.x1};
   ctx.stats.fragments_generated += fragments;
   ctx.stats.fragments_passed_depth +=
       shade_spans(ctx.span_state, s, spans.data(), spans.size(), target);

@@ -22,10 +22,15 @@ inline constexpr int kMaxViewportOrigin = 32768;
 // pixels is 2^29 in fixed point, deltas stay below 2^30, edge functions below 2^61.
 inline constexpr float kMaxWindowCoordinate = 2097152.0f;
 
-// Rounds a window coordinate to the nearest 1/256 pixel (llvmpipe rounds to nearest).
+// Rounds a window coordinate to the nearest 1/256 pixel, halves away from zero (llvmpipe
+// rounds to nearest): std::llround's result, without its library call (a tenth of a small
+// triangle's setup). d = coordinate * 256 is exact in double and has at most 24 significant
+// bits below 2^30 (kMaxWindowCoordinate; larger values never reach setup), so d + 1/2 is
+// exact too and truncating it is floor(d + 1/2) (tested against llround:
+// SnapToSubpixel).
 inline std::int64_t snap_to_subpixel(float window_coordinate) {
-  return static_cast<std::int64_t>(
-      std::llround(static_cast<double>(window_coordinate) * static_cast<double>(kSubpixelScale)));
+  const double d = static_cast<double>(window_coordinate) * static_cast<double>(kSubpixelScale);
+  return d >= 0.0 ? static_cast<std::int64_t>(d + 0.5) : -static_cast<std::int64_t>(0.5 - d);
 }
 
 // floor(a / b) for b > 0, also for negative a (C++ division truncates towards zero).

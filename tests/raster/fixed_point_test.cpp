@@ -1,0 +1,45 @@
+// The snapping of window coordinates to the 1/256-pixel grid: the same integers as
+// std::llround(x * 256), on every float of a wide range around the grid's ties.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "raster/fixed_point.hpp"
+
+namespace softgl::raster {
+namespace {
+
+std::int64_t reference_snap(float x) {
+  return std::llround(static_cast<double>(x) * static_cast<double>(kSubpixelScale));
+}
+
+TEST(SnapToSubpixel, TiesAndTheirNeighboursRoundAsLlround) {
+  // Every tie k/256 + 1/512 for |k| up to 2^16 at a few magnitudes, and the floats either
+  // side of it: a floor(x + 1/2) that rounded ties towards +inf or lost the sign would fail.
+  for (const std::int64_t scale : {std::int64_t{1}, std::int64_t{1} << 10, std::int64_t{1} << 13}) {
+    for (std::int64_t k = -65536; k <= 65536; ++k) {
+      const float tie = static_cast<float>((static_cast<double>(k * scale) + 0.5) / 256.0);
+      for (const float x : {tie, std::nextafter(tie, -INFINITY), std::nextafter(tie, INFINITY)}) {
+        ASSERT_EQ(snap_to_subpixel(x), reference_snap(x)) << x;
+      }
+    }
+  }
+}
+
+TEST(SnapToSubpixel, RandomCoordinatesUpToTheSetupLimitRoundAsLlround) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> wide(-kMaxWindowCoordinate, kMaxWindowCoordinate);
+  std::uniform_real_distribution<float> narrow(-4.0f, 4.0f);
+  for (int i = 0; i < 2000000; ++i) {
+    const float x = i % 2 == 0 ? wide(rng) : narrow(rng);
+    ASSERT_EQ(snap_to_subpixel(x), reference_snap(x)) << x;
+  }
+  for (const float x : {0.0f, -0.0f, 1e-30f, -1e-30f, kMaxWindowCoordinate, -kMaxWindowCoordinate,
+                        0.5f / 256.0f, -0.5f / 256.0f}) {
+    EXPECT_EQ(snap_to_subpixel(x), reference_snap(x)) << x;
+  }
+}
+
+}  // namespace
+}  // namespace softgl::raster
