@@ -42,12 +42,15 @@ struct ClipVertex {
 };
 
 // A clipped vertex after the perspective division and the viewport transform
-// (gl-rules "Coordinates").
+// (gl-rules "Coordinates"). Its varyings stay where they were made (the draw's processed
+// vertex, the clipper's output, the end of a cut line) and it points at them: a draw makes a
+// window vertex per vertex, and a copy of the varyings would be four times its size. They
+// must outlive it.
 struct WindowVertex {
   glm::vec2 xy{0.0f};  // window coordinates in pixels, y up
   float z = 0.0f;      // window depth in [near, far] of glDepthRange
   float inv_w = 1.0f;  // 1 / w_clip, for perspective-correct interpolation
-  Varyings varyings;
+  const Varyings* varyings = nullptr;
 };
 
 }  // namespace softgl

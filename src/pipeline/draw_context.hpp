@@ -66,7 +66,8 @@ struct DrawContext : DrawConstants {
 };
 
 // Perspective division and viewport transform (gl-rules "Coordinates"). Returns false for a
-// vertex that cannot be placed (w <= 0 or non-finite), which the caller drops.
+// vertex that cannot be placed (w <= 0 or non-finite), which the caller drops. `out` points
+// at v's varyings: v must outlive it.
 inline bool to_window(const DrawContext& ctx, const ClipVertex& v, WindowVertex& out) {
   if (!(v.clip.w > 0.0f)) return false;
   const float inv_w = 1.0f / v.clip.w;
@@ -74,7 +75,7 @@ inline bool to_window(const DrawContext& ctx, const ClipVertex& v, WindowVertex&
   out.xy = ctx.viewport_center + glm::vec2(ndc) * ctx.viewport_half_size;
   out.z = ctx.depth_scale * ndc.z + ctx.depth_offset;
   out.inv_w = inv_w;
-  out.varyings = v.varyings;
+  out.varyings = &v.varyings;
   return std::isfinite(out.xy.x) && std::isfinite(out.xy.y) && std::isfinite(out.z);
 }
 

@@ -50,7 +50,9 @@ glm::vec4 shade_unfaced(const DrawContext& ctx, const Varyings& v, const Varying
 // 2^24 pixels would overflow the rasterizer's 64-bit products (raster/fixed_point.hpp). Such
 // segments are cut again here, in double and in window space, to the guard band around the
 // viewport. 1/w and varyings/w are affine in window space, so the cut stays perspective-correct.
-bool keep_within_guard_band(const DrawContext& ctx, WindowVertex& a, WindowVertex& b) {
+// A cut end's varyings are kept in `cut_varyings`, which must outlive a and b.
+bool keep_within_guard_band(const DrawContext& ctx, WindowVertex& a, WindowVertex& b,
+                            Varyings (&cut_varyings)[2]) {
   const double limit_x = ctx.viewport_half_size.x + raster::kGuardBandPixels;
   const double limit_y = ctx.viewport_half_size.y + raster::kGuardBandPixels;
   const glm::dvec2 c(ctx.viewport_center);
@@ -74,17 +76,18 @@ bool keep_within_guard_band(const DrawContext& ctx, WindowVertex& a, WindowVerte
     if (p[i] > 0.0) t1 = std::min(t1, t);
   }
   if (!(t0 <= t1)) return false;
-  auto at = [&](double t) {
+  auto at = [&](double t, Varyings& varyings) {
     WindowVertex v;
     const float tf = static_cast<float>(t);
     v.xy = glm::vec2(pa + t * d);
     v.z = a.z + tf * (b.z - a.z);
     v.inv_w = a.inv_w + tf * (b.inv_w - a.inv_w);
     const float qa = (1.0f - tf) * a.inv_w, qb = tf * b.inv_w;
-    v.varyings = lerp_varyings(a.varyings, b.varyings, qa + qb > 0.0f ? qb / (qa + qb) : tf);
+    varyings = lerp_varyings(*a.varyings, *b.varyings, qa + qb > 0.0f ? qb / (qa + qb) : tf);
+    v.varyings = &varyings;
     return v;
   };
-  const WindowVertex new_a = at(t0), new_b = at(t1);
+  const WindowVertex new_a = at(t0, cut_varyings[0]), new_b = at(t1, cut_varyings[1]);
   a = new_a;
   b = new_b;
   return std::isfinite(a.xy.x) && std::isfinite(a.xy.y) && std::isfinite(b.xy.x) &&
@@ -95,7 +98,7 @@ bool keep_within_guard_band(const DrawContext& ctx, WindowVertex& a, WindowVerte
 glm::vec2 line_texcoord_at(const WindowVertex& a, const WindowVertex& b, float t) {
   const float qa = (1.0f - t) * a.inv_w, qb = t * b.inv_w;
   const float blend = qa + qb != 0.0f ? qb / (qa + qb) : t;
-  const glm::vec4 tc = a.varyings.texcoord + blend * (b.varyings.texcoord - a.varyings.texcoord);
+  const glm::vec4 tc = a.varyings->texcoord + blend * (b.varyings->texcoord - a.varyings->texcoord);
   return glm::vec2(tc) / tc.w;
 }
 
@@ -157,7 +160,8 @@ void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,
   }
   WindowVertex wa, wb;
   if (!to_window(ctx, a, wa) || !to_window(ctx, b, wb)) return;
-  if (!keep_within_guard_band(ctx, wa, wb)) return;
+  Varyings cut_varyings[2];
+  if (!keep_within_guard_band(ctx, wa, wb, cut_varyings)) return;
   const Varyings& provoking = vertices[primitive.provoking].varyings;
   const bool x_major = std::abs(wb.xy.x - wa.xy.x) >= std::abs(wb.xy.y - wa.xy.y);
   const int width = std::max(1, static_cast<int>(std::lround(ctx.state.line_width)));
@@ -168,8 +172,8 @@ void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,
     // Perspective-correct blend of the endpoint varyings (GL 2.1 equation 3.3).
     const float qa = (1.0f - t) * wa.inv_w, qb = t * wb.inv_w;
     auto shade = [&] {
-      return shade_unfaced(ctx, lerp_varyings(wa.varyings, wb.varyings, qb / (qa + qb)), provoking,
-                           back_facing, line_level_of_detail(ctx, wa, wb, x, y));
+      return shade_unfaced(ctx, lerp_varyings(*wa.varyings, *wb.varyings, qb / (qa + qb)),
+                           provoking, back_facing, line_level_of_detail(ctx, wa, wb, x, y));
     };
     const PixelRect& r = ctx.tile_rect;
     if (width == 1) {
@@ -201,7 +205,7 @@ void draw_point(DrawContext& ctx, std::span<const ClipVertex> vertices,
   // A point's texture coordinates do not change across it: no derivatives, the base level
   // under the magnification filter (as llvmpipe, measured: docs/GL.md).
   const glm::vec4 color =
-      shade_unfaced(ctx, w.varyings, vertices[primitive.provoking].varyings, back_facing, 0.0f);
+      shade_unfaced(ctx, *w.varyings, vertices[primitive.provoking].varyings, back_facing, 0.0f);
   raster::for_each_point_fragment(w.xy, ctx.state.point_size, ctx.tile_rect, [&](int x, int y) {
     process_fragment(ctx, x, y, w.z, [&] { return color; });
   });

@@ -43,9 +43,9 @@ PixelWeights weights_at(const raster::TriangleSetup& t, int x, int y) {
 
 template <class Member>
 Member interpolate(const raster::TriangleSetup& t, const float* weights, Member Varyings::*member) {
-  return weights[0] * (t.vertex[0]->varyings.*member) +
-         weights[1] * (t.vertex[1]->varyings.*member) +
-         weights[2] * (t.vertex[2]->varyings.*member);
+  return weights[0] * (t.vertex[0]->varyings->*member) +
+         weights[1] * (t.vertex[1]->varyings->*member) +
+         weights[2] * (t.vertex[2]->varyings->*member);
 }
 
 // glPolygonOffset (GL 2.1 section 3.5.5): factor * m + units * r, where m is the largest
@@ -124,7 +124,7 @@ void span_colors_of(const raster::TriangleSetup& t, glm::vec4 Varyings::*colors,
                     const glm::vec4& flat_color, SpanTriangle& s) {
   s.shading = colors != nullptr ? SpanShading::Gouraud : SpanShading::Flat;
   if (colors != nullptr) {
-    for (int k = 0; k < 3; ++k) s.color[k] = t.vertex[k]->varyings.*colors;
+    for (int k = 0; k < 3; ++k) s.color[k] = t.vertex[k]->varyings->*colors;
   } else {
     // Read only for flat shading: `flat_color` is the provoking vertex's, one cache miss in
     // the draw's vertices away that Gouraud triangles need not pay.
@@ -136,8 +136,8 @@ void span_phong_of(const DrawContext& ctx, const raster::TriangleSetup& t, bool 
                    SpanTriangle& s) {
   s.shading = SpanShading::Phong;
   for (int k = 0; k < 3; ++k) {
-    s.eye_position[k] = t.vertex[k]->varyings.eye_position;
-    s.eye_normal[k] = t.vertex[k]->varyings.eye_normal;
+    s.eye_position[k] = t.vertex[k]->varyings->eye_position;
+    s.eye_normal[k] = t.vertex[k]->varyings->eye_normal;
   }
   s.lighting = ctx.phong;
   const bool back = !front_facing && ctx.state.light.two_sided;
