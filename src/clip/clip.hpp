@@ -47,6 +47,17 @@ Outcode compute_outcode(const glm::vec4& clip, const ClipPlanes& planes);
 using UserOutcode = std::uint8_t;
 UserOutcode compute_user_outcode(const glm::vec4& clip, const ClipPlanes& planes);
 
+// Outcodes of one processed vertex, computed once per vertex and shared by its primitives.
+struct VertexCodes {
+  Outcode view_volume = 0;  // against -w <= x, y, z <= w: trivial reject
+  Outcode guard_band = 0;   // against the guard band in x/y: trivial accept
+  UserOutcode user = 0;     // against the enabled glClipPlane planes: both
+  bool valid = true;        // every clip coordinate finite
+  // The draw's window vertex of this vertex was made (pipeline::DrawContext::window_vertices):
+  // it is inside the guard band, in front of the eye (w > 0) and within the setup's range.
+  bool windowed = false;
+};
+
 // What the clipper did, for the text's point that intersections are the cost to keep low
 // (slide 6). Each call of the two clippers below (on a polygon of 3 or more vertices) adds 1
 // to exactly one of the first three.

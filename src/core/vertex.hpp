@@ -1,6 +1,7 @@
 #pragma once
 // The vertex as it leaves vertex processing and travels through assembly, clipping and
 // rasterization: a clip-space position and the varyings interpolated across primitives.
+#include <cmath>
 #include <glm/glm.hpp>
 
 namespace softgl {
@@ -52,5 +53,29 @@ struct WindowVertex {
   float inv_w = 1.0f;  // 1 / w_clip, for perspective-correct interpolation
   const Varyings* varyings = nullptr;
 };
+
+// One draw's viewport transform (gl-rules "Coordinates"): window x, y = center + ndc * half_size,
+// window z = depth_scale * ndc z + depth_offset.
+struct ViewportTransform {
+  glm::vec2 center{0.0f};
+  glm::vec2 half_size{0.0f};
+  float depth_scale = 0.5f;   // (f - n) / 2 of glDepthRange
+  float depth_offset = 0.5f;  // (n + f) / 2
+};
+
+// Perspective division and viewport transform. Returns false for a vertex that cannot be
+// placed (w <= 0 or a non-finite result), which the caller drops. `out` points at v's
+// varyings: v must outlive it. (The SIMD vertex loop, vertex/vertex_lanes.cpp, does the same
+// float operations in the same order.)
+inline bool to_window(const ViewportTransform& t, const ClipVertex& v, WindowVertex& out) {
+  if (!(v.clip.w > 0.0f)) return false;
+  const float inv_w = 1.0f / v.clip.w;
+  const glm::vec3 ndc = glm::vec3(v.clip) * inv_w;
+  out.xy = t.center + glm::vec2(ndc) * t.half_size;
+  out.z = t.depth_scale * ndc.z + t.depth_offset;
+  out.inv_w = inv_w;
+  out.varyings = &v.varyings;
+  return std::isfinite(out.xy.x) && std::isfinite(out.xy.y) && std::isfinite(out.z);
+}
 
 }  // namespace softgl

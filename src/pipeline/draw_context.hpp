@@ -27,10 +27,7 @@ struct DrawConstants {
   // so a primitive gives each pixel the same fragment whichever tile draws it.
   PixelRect tile_rect{};
   clip::ClipPlanes planes{};  // the guard band (raster/fixed_point.hpp)
-  glm::vec2 viewport_center{0.0f};
-  glm::vec2 viewport_half_size{0.0f};
-  float depth_scale = 0.5f;                  // (f - n) / 2
-  float depth_offset = 0.5f;                 // (n + f) / 2
+  ViewportTransform viewport{};
   std::uint32_t write_mask = ~0u;            // bytes of a pixel that glColorMask lets through
   std::uint32_t* fragment_counts = nullptr;  // the target's overdraw counters, or null
   double depth_steps = 16777215.0;           // 2^depth_bits - 1
@@ -65,18 +62,9 @@ struct DrawContext : DrawConstants {
   textbook::ScanlineFiller scanline_filler;     // the ET and AET, reused by every triangle
 };
 
-// Perspective division and viewport transform (gl-rules "Coordinates"). Returns false for a
-// vertex that cannot be placed (w <= 0 or non-finite), which the caller drops. `out` points
-// at v's varyings: v must outlive it.
+// Perspective division and viewport transform (softgl::to_window, core/vertex.hpp).
 inline bool to_window(const DrawContext& ctx, const ClipVertex& v, WindowVertex& out) {
-  if (!(v.clip.w > 0.0f)) return false;
-  const float inv_w = 1.0f / v.clip.w;
-  const glm::vec3 ndc = glm::vec3(v.clip) * inv_w;
-  out.xy = ctx.viewport_center + glm::vec2(ndc) * ctx.viewport_half_size;
-  out.z = ctx.depth_scale * ndc.z + ctx.depth_offset;
-  out.inv_w = inv_w;
-  out.varyings = &v.varyings;
-  return std::isfinite(out.xy.x) && std::isfinite(out.xy.y) && std::isfinite(out.z);
+  return softgl::to_window(ctx.viewport, v, out);
 }
 
 // to_window, and false too for a vertex beyond kMaxWindowCoordinate: the clipper keeps

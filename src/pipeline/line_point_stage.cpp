@@ -53,9 +53,9 @@ glm::vec4 shade_unfaced(const DrawContext& ctx, const Varyings& v, const Varying
 // A cut end's varyings are kept in `cut_varyings`, which must outlive a and b.
 bool keep_within_guard_band(const DrawContext& ctx, WindowVertex& a, WindowVertex& b,
                             Varyings (&cut_varyings)[2]) {
-  const double limit_x = ctx.viewport_half_size.x + raster::kGuardBandPixels;
-  const double limit_y = ctx.viewport_half_size.y + raster::kGuardBandPixels;
-  const glm::dvec2 c(ctx.viewport_center);
+  const double limit_x = ctx.viewport.half_size.x + raster::kGuardBandPixels;
+  const double limit_y = ctx.viewport.half_size.y + raster::kGuardBandPixels;
+  const glm::dvec2 c(ctx.viewport.center);
   auto inside = [&](const WindowVertex& v) {
     return std::abs(v.xy.x - c.x) <= limit_x && std::abs(v.xy.y - c.y) <= limit_y;
   };

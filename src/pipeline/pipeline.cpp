@@ -88,7 +88,6 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   const VertexStream& stream = call.vertices;
   DrawStats stats;
 
-  // Vertex processing: every vertex the draw can reference, once.
   const std::size_t vertex_total =
       stream.indices.empty() ? stream.vertex_count : stream.positions.count;
   // The per-draw buffers are kept by the thread between draws (cleared, capacity kept): a
@@ -99,13 +98,6 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   std::vector<ClipVertex>& vertices = buffers.vertices;
   std::vector<pipeline::VertexCodes>& codes = buffers.codes;
   std::vector<assembly::Primitive>& primitives = buffers.primitives;
-  const vertex::VertexProcessor vertex_processor(state);
-  vertices.resize(vertex_total);
-  pipeline::parallel_for_range(vertex_total, 4096, threads, [&](std::size_t i0, std::size_t i1) {
-    vertex_processor.process(stream, i0, i1, vertices.data());
-  });
-  stats.vertices_processed = vertex_total;
-
   // The guard band: x/y clipping only where a vertex leaves kGuardBandPixels around the
   // viewport (raster/fixed_point.hpp explains why the rasterizer is exact inside it).
   pipeline::DrawContext ctx(state, target, stats);
@@ -124,12 +116,12 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
       ctx.planes.user[i] = to_clip * state.clip_planes[i];
     }
   }
-  ctx.viewport_half_size = glm::vec2(vp.width, vp.height) * 0.5f;
-  ctx.viewport_center = glm::vec2(vp.x, vp.y) + ctx.viewport_half_size;
+  ctx.viewport.half_size = glm::vec2(vp.width, vp.height) * 0.5f;
+  ctx.viewport.center = glm::vec2(vp.x, vp.y) + ctx.viewport.half_size;
   const float n = std::clamp(state.depth_range_near, 0.0f, 1.0f);
   const float f = std::clamp(state.depth_range_far, 0.0f, 1.0f);
-  ctx.depth_scale = (f - n) * 0.5f;
-  ctx.depth_offset = (n + f) * 0.5f;
+  ctx.viewport.depth_scale = (f - n) * 0.5f;
+  ctx.viewport.depth_offset = (n + f) * 0.5f;
   ctx.write_mask = color_write_mask(state.color_mask);
   ctx.fragment_counts = target.fragment_counts();
   ctx.depth_steps = std::ldexp(1.0, std::clamp(state.depth_bits, 1, 24)) - 1.0;
@@ -148,30 +140,26 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   }
   ctx.span_state = {state.depth_test, state.depth_write, state.depth_func,
                     ctx.depth_steps,  ctx.depth_step,    ctx.write_mask};
+
+  // Vertex processing: every vertex the draw can reference, once, and in the same pass its
+  // outcodes (the text's Cohen-Sutherland codes, slide 8, in 3D) and, inside the guard band,
+  // the window vertex its triangles share.
+  const vertex::VertexProcessor vertex_processor(state);
+  const vertex::ScreenMapping mapping{ctx.planes, ctx.viewport, raster::kMaxWindowCoordinate};
+  std::vector<WindowVertex>& window_vertices = buffers.window_vertices;
+  vertices.resize(vertex_total);
+  codes.resize(vertex_total);
+  window_vertices.resize(vertex_total);
+  const vertex::ScreenOutputs screen{&mapping, codes.data(), window_vertices.data()};
+  pipeline::parallel_for_range(vertex_total, 4096, threads, [&](std::size_t i0, std::size_t i1) {
+    vertex_processor.process(stream, i0, i1, vertices.data(), screen);
+  });
+  stats.vertices_processed = vertex_total;
+  ctx.window_vertices = window_vertices;
   if (ctx.clip_rect.x0 >= ctx.clip_rect.x1 || ctx.clip_rect.y0 >= ctx.clip_rect.y1) {
     if (stats_out) *stats_out = stats;
     return;  // nothing of the viewport is on the target
   }
-
-  // Outcodes, once per vertex (the text's Cohen-Sutherland codes, slide 8, in 3D), and the
-  // window vertex of every vertex inside the guard band, which its triangles share.
-  codes.assign(vertices.size(), pipeline::VertexCodes{});
-  std::vector<WindowVertex>& window_vertices = buffers.window_vertices;
-  window_vertices.resize(vertices.size());
-  pipeline::parallel_for_range(vertices.size(), 4096, threads, [&](std::size_t i0, std::size_t i1) {
-    for (std::size_t i = i0; i < i1; ++i) {
-      const glm::vec4& c = vertices[i].clip;
-      pipeline::VertexCodes& code = codes[i];
-      code.valid =
-          std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
-      code.view_volume = clip::compute_outcode(c);
-      code.guard_band = clip::compute_outcode(c, ctx.planes);
-      code.user = clip::compute_user_outcode(c, ctx.planes);
-      code.windowed = code.valid && code.guard_band == 0 &&
-                      pipeline::to_window_in_setup_range(ctx, vertices[i], window_vertices[i]);
-    }
-  });
-  ctx.window_vertices = window_vertices;
   clip::Outcode any_outside_view_volume = 0;
   for (const pipeline::VertexCodes& code : codes) {
     any_outside_view_volume |= code.view_volume | code.user;

@@ -9,16 +9,7 @@
 
 namespace softgl::pipeline {
 
-// Outcodes of one processed vertex, computed once per vertex and shared by its primitives.
-struct VertexCodes {
-  clip::Outcode view_volume = 0;  // against -w <= x, y, z <= w: trivial reject
-  clip::Outcode guard_band = 0;   // against the guard band in x/y: trivial accept
-  clip::UserOutcode user = 0;     // against the enabled glClipPlane planes: both
-  bool valid = true;              // every clip coordinate finite
-  // DrawContext::window_vertices holds this vertex's window vertex: it is inside the guard
-  // band, in front of the eye (w > 0) and within the setup's range.
-  bool windowed = false;
-};
+using clip::VertexCodes;  // clip/clip.hpp
 
 // The upper row of the 2x2 quad that holds row `y`, in GL's rows (y up), as llvmpipe forms
 // quads for texture derivatives: it counts rows from the top of the framebuffer (Gallium's y

@@ -1,1 +1,1 @@
-softgl_stage(vertex DEPS softgl_core softgl_shade hwy::hwy)
+softgl_stage(vertex DEPS softgl_core softgl_shade softgl_clip hwy::hwy)

@@ -18,6 +18,9 @@ using lanes::Vec3Lanes;
 
 using FloatTag = hn::ScalableTag<float>;
 using FloatVec = hn::Vec<FloatTag>;
+using FloatMask = hn::Mask<FloatTag>;
+using Int32Tag = hn::Rebind<std::int32_t, FloatTag>;
+using Int32Vec = hn::Vec<Int32Tag>;
 constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
 
 // Components of `array` for vertices first..first+n-1, one vector per component; lanes past
@@ -70,9 +73,83 @@ HWY_INLINE void lit_color(const shade::LightingConstants& lighting, const shade:
   out[3] = hn::Set(df, side.alpha);
 }
 
+// textbook::outcode_3d in lanes: the bits of the planes x = -+gx w, y = -+gy w, z = -+w that
+// each lane is strictly beyond (gx w, gy w given: w itself for the view volume).
+HWY_INLINE Int32Vec outcode_lanes(const FloatVec clip[4], FloatVec wx, FloatVec wy) {
+  const Int32Tag di;
+  Int32Vec code = hn::Zero(di);
+  const auto bit = [&](FloatMask beyond, int value) {
+    code = hn::Or(code, hn::IfThenElseZero(hn::RebindMask(di, beyond), hn::Set(di, value)));
+  };
+  bit(clip[0] < hn::Neg(wx), textbook::kOutLeft);
+  bit(clip[0] > wx, textbook::kOutRight);
+  bit(clip[1] < hn::Neg(wy), textbook::kOutBottom);
+  bit(clip[1] > wy, textbook::kOutTop);
+  bit(clip[2] < hn::Neg(clip[3]), textbook::kOutNear);
+  bit(clip[2] > clip[3], textbook::kOutFar);
+  return code;
+}
+
+// screen_vertex (vertex_processing.cpp) for the vertices first..first+n-1 of one vector,
+// whose ClipVertex records are already written: valid, the two outcodes and the window
+// vertex in lanes (softgl::to_window's operations), the user clip codes per vertex.
+HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4], std::size_t first,
+                             std::size_t n, const ClipVertex* out) {
+  const FloatTag df;
+  const Int32Tag di;
+  const ScreenMapping& m = *screen.mapping;
+  const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  const FloatMask valid = hn::And(hn::And(hn::IsFinite(clip[0]), hn::IsFinite(clip[1])),
+                                  hn::And(hn::IsFinite(clip[2]), hn::IsFinite(clip[3])));
+  const Int32Vec view = outcode_lanes(clip, clip[3], clip[3]);
+  const Int32Vec guard = outcode_lanes(clip, hn::Mul(hn::Set(df, m.planes.guard.x), clip[3]),
+                                       hn::Mul(hn::Set(df, m.planes.guard.y), clip[3]));
+  // to_window: 1 / w, ndc = clip * (1 / w), centre + ndc * half size, scale * ndc z + offset.
+  const FloatVec inv_w = hn::Div(one, clip[3]);
+  const FloatVec x = hn::Add(hn::Set(df, m.viewport.center.x),
+                             hn::Mul(hn::Mul(clip[0], inv_w), hn::Set(df, m.viewport.half_size.x)));
+  const FloatVec y = hn::Add(hn::Set(df, m.viewport.center.y),
+                             hn::Mul(hn::Mul(clip[1], inv_w), hn::Set(df, m.viewport.half_size.y)));
+  const FloatVec z = hn::Add(hn::Mul(hn::Set(df, m.viewport.depth_scale), hn::Mul(clip[2], inv_w)),
+                             hn::Set(df, m.viewport.depth_offset));
+  const FloatVec limit = hn::Set(df, m.max_window_coordinate);
+  const FloatMask placed =
+      hn::And(hn::And(clip[3] > zero, hn::And(hn::IsFinite(x), hn::IsFinite(y))),
+              hn::And(hn::IsFinite(z), hn::And(hn::Abs(x) <= limit, hn::Abs(y) <= limit)));
+  const FloatMask windowed =
+      hn::And(hn::And(valid, placed), hn::RebindMask(df, hn::Eq(guard, hn::Zero(di))));
+
+  HWY_ALIGN float window_rows[4][kMaxLanes];
+  HWY_ALIGN std::int32_t code_rows[4][kMaxLanes];
+  hn::Store(x, df, window_rows[0]);
+  hn::Store(y, df, window_rows[1]);
+  hn::Store(z, df, window_rows[2]);
+  hn::Store(inv_w, df, window_rows[3]);
+  hn::Store(view, di, code_rows[0]);
+  hn::Store(guard, di, code_rows[1]);
+  hn::Store(hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Set(di, 1)), di, code_rows[2]);
+  hn::Store(hn::IfThenElseZero(hn::RebindMask(di, windowed), hn::Set(di, 1)), di, code_rows[3]);
+  for (std::size_t i = 0; i < n; ++i) {
+    clip::VertexCodes& code = screen.codes[first + i];
+    code.view_volume = static_cast<clip::Outcode>(code_rows[0][i]);
+    code.guard_band = static_cast<clip::Outcode>(code_rows[1][i]);
+    code.user = m.planes.user_enabled != 0
+                    ? clip::compute_user_outcode(out[first + i].clip, m.planes)
+                    : clip::UserOutcode{0};
+    code.valid = code_rows[2][i] != 0;
+    code.windowed = code_rows[3][i] != 0;
+    WindowVertex& w = screen.window[first + i];
+    w.xy = {window_rows[0][i], window_rows[1][i]};
+    w.z = window_rows[2][i];
+    w.inv_w = window_rows[3][i];
+    w.varyings = &out[first + i].varyings;
+  }
+}
+
 void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transforms,
                           const shade::LightingConstants* lighting, const VertexStream& stream,
-                          std::size_t begin, std::size_t end, ClipVertex* out) {
+                          std::size_t begin, std::size_t end, ClipVertex* out,
+                          const ScreenOutputs& screen) {
   const FloatTag df;
   const std::size_t lanes_total = hn::Lanes(df);
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
@@ -155,6 +232,7 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
       o.front_secondary = glm::vec3(0.0f);
       o.back_secondary = glm::vec3(0.0f);
     }
+    if (screen.mapping != nullptr) screen_lanes(screen, clip, first, n, out);
   }
 }
 
@@ -168,8 +246,10 @@ HWY_EXPORT(ProcessVerticesLanes);
 
 void process_vertices_lanes(const DrawState& state, const VertexTransforms& transforms,
                             const shade::LightingConstants* lighting, const VertexStream& stream,
-                            std::size_t begin, std::size_t end, ClipVertex* out) {
-  HWY_DYNAMIC_DISPATCH(ProcessVerticesLanes)(state, transforms, lighting, stream, begin, end, out);
+                            std::size_t begin, std::size_t end, ClipVertex* out,
+                            const ScreenOutputs& screen) {
+  HWY_DYNAMIC_DISPATCH(ProcessVerticesLanes)
+  (state, transforms, lighting, stream, begin, end, out, screen);
 }
 
 }  // namespace softgl::vertex

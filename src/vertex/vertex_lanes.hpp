@@ -17,8 +17,11 @@ namespace softgl::vertex {
 // colours of flat and Gouraud shading (shade/lighting_lanes-inl.hpp: within a few ulps of
 // evaluate_lighting); with it null the vertex colour, as process_vertex does with lighting
 // off or under Phong shading.
+// With `screen` mapped, also each vertex's outcodes and window vertex (screen_vertex's
+// comparisons and float operations, in lanes).
 void process_vertices_lanes(const DrawState& state, const VertexTransforms& transforms,
                             const shade::LightingConstants* lighting, const VertexStream& stream,
-                            std::size_t begin, std::size_t end, ClipVertex* out);
+                            std::size_t begin, std::size_t end, ClipVertex* out,
+                            const ScreenOutputs& screen);
 
 }  // namespace softgl::vertex

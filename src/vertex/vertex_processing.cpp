@@ -1,5 +1,6 @@
 #include "vertex/vertex_processing.hpp"
 
+#include <cmath>
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "vertex/vertex_lanes.hpp"
@@ -86,19 +87,37 @@ VertexProcessor::VertexProcessor(const DrawState& state)
   }
 }
 
+void screen_vertex(const ScreenMapping& mapping, const ClipVertex& vertex, clip::VertexCodes& code,
+                   WindowVertex& window) {
+  const glm::vec4& c = vertex.clip;
+  code.valid = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+  code.view_volume = clip::compute_outcode(c);
+  code.guard_band = clip::compute_outcode(c, mapping.planes);
+  code.user = clip::compute_user_outcode(c, mapping.planes);
+  code.windowed = code.valid && code.guard_band == 0 &&
+                  to_window(mapping.viewport, vertex, window) &&
+                  std::abs(window.xy.x) <= mapping.max_window_coordinate &&
+                  std::abs(window.xy.y) <= mapping.max_window_coordinate;
+}
+
 void VertexProcessor::process(const VertexStream& stream, std::size_t begin, std::size_t end,
-                              ClipVertex* out) const {
+                              ClipVertex* out, const ScreenOutputs& screen) const {
   switch (path_) {
     case Path::LanesUnlit:
-      process_vertices_lanes(state_, transforms_, nullptr, stream, begin, end, out);
+      process_vertices_lanes(state_, transforms_, nullptr, stream, begin, end, out, screen);
       return;
     case Path::LanesLit:
-      process_vertices_lanes(state_, transforms_, &lighting_, stream, begin, end, out);
+      process_vertices_lanes(state_, transforms_, &lighting_, stream, begin, end, out, screen);
       return;
     case Path::PerVertex:
       break;
   }
-  for (std::size_t i = begin; i < end; ++i) out[i] = process_vertex(state_, transforms_, stream, i);
+  for (std::size_t i = begin; i < end; ++i) {
+    out[i] = process_vertex(state_, transforms_, stream, i);
+    if (screen.mapping != nullptr) {
+      screen_vertex(*screen.mapping, out[i], screen.codes[i], screen.window[i]);
+    }
+  }
 }
 
 }  // namespace softgl::vertex

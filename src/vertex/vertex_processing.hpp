@@ -3,6 +3,7 @@
 // eye space, and per-vertex lighting for flat and Gouraud shading (GL 2.1 sections 2.11-2.14).
 #include <vector>
 
+#include "clip/clip.hpp"
 #include "core/vertex.hpp"
 #include "shade/lighting_constants.hpp"
 #include "softgl/draw.hpp"
@@ -27,6 +28,29 @@ ClipVertex process_vertex(const DrawState& state, const VertexTransforms& transf
 void process_vertices(const DrawState& state, const VertexStream& stream, std::size_t count,
                       std::vector<ClipVertex>& out);
 
+// What a draw makes of each processed vertex besides it, in the same pass: its outcodes
+// (clip::VertexCodes) and, inside the guard band, its window vertex.
+struct ScreenMapping {
+  clip::ClipPlanes planes{};  // the guard band and the user clip planes in clip coordinates
+  ViewportTransform viewport{};
+  // A window vertex with |x| or |y| beyond this is not made (raster::kMaxWindowCoordinate:
+  // what float precision lets slip past the clipper near 1e36 must not reach setup).
+  float max_window_coordinate = 0.0f;
+};
+
+// Where: codes[i] for vertex i and, where codes[i].windowed, window[i], which points at the
+// processed vertex's varyings.
+struct ScreenOutputs {
+  const ScreenMapping* mapping = nullptr;
+  clip::VertexCodes* codes = nullptr;
+  WindowVertex* window = nullptr;
+};
+
+// The outcodes and window vertex of one processed vertex (what the SIMD loop computes in
+// lanes, in the same operations).
+void screen_vertex(const ScreenMapping& mapping, const ClipVertex& vertex, clip::VertexCodes& code,
+                   WindowVertex& window);
+
 // One draw's vertex processing, decided once: the transforms, and whether the SIMD loop
 // (vertex_lanes.hpp) covers the state — every state without lighting at the vertices
 // (lighting off, Phong shading), and lit flat and Gouraud shading where
@@ -37,9 +61,10 @@ class VertexProcessor {
  public:
   explicit VertexProcessor(const DrawState& state);
 
-  // Vertices [begin, end) of `stream` into out[begin, end).
-  void process(const VertexStream& stream, std::size_t begin, std::size_t end,
-               ClipVertex* out) const;
+  // Vertices [begin, end) of `stream` into out[begin, end), and their outcodes and window
+  // vertices into `screen`'s arrays at the same indices when it has a mapping.
+  void process(const VertexStream& stream, std::size_t begin, std::size_t end, ClipVertex* out,
+               const ScreenOutputs& screen = {}) const;
 
  private:
   enum class Path { PerVertex, LanesUnlit, LanesLit };

@@ -113,7 +113,7 @@ void compare(const RandomDraw& d, const shade::LightingConstants* lighting, std:
   const std::size_t count = d.stream.vertex_count;
   const VertexTransforms transforms = make_transforms(d.state);
   std::vector<ClipVertex> lanes(count);
-  process_vertices_lanes(d.state, transforms, lighting, d.stream, begin, count, lanes.data());
+  process_vertices_lanes(d.state, transforms, lighting, d.stream, begin, count, lanes.data(), {});
   for (std::size_t i = begin; i < count; ++i) {
     const ClipVertex scalar = process_vertex(d.state, transforms, d.stream, i);
     const Varyings &a = lanes[i].varyings, &b = scalar.varyings;
@@ -153,6 +153,61 @@ TEST(VertexLanes, LitVerticesMatchEvaluateLighting) {
     shade::LightingConstants constants;
     ASSERT_TRUE(shade::make_lighting_constants(d.state.light, constants));
     compare(d, &constants, rng() % 3 == 0 ? rng() % d.stream.vertex_count : 0);
+  }
+}
+
+// The outcodes and window vertices the loop makes in the same pass are screen_vertex's, for
+// vertices inside, beyond the guard band, behind the eye, on planes, huge, infinite and NaN,
+// with and without user clip planes.
+TEST(VertexLanes, OutcodesAndWindowVerticesAreScreenVertexs) {
+  std::mt19937 rng(31);
+  const float specials[] = {0.0f,  -0.0f,    1.0f,      -1.0f, 1e30f,  -1e30f,
+                            3e38f, INFINITY, -INFINITY, NAN,   1e-30f, 2.5f};
+  for (int round = 0; round < 100; ++round) {
+    const std::size_t count = 1 + rng() % 70;
+    std::vector<float> positions;
+    for (std::size_t i = 0; i < count * 4; ++i) {
+      const bool special = rng() % 6 == 0;
+      positions.push_back(special ? specials[rng() % std::size(specials)]
+                                  : uniform(rng, -3.0f, 3.0f) + (i % 4 == 3 ? 1.0f : 0.0f));
+    }
+    DrawState state;  // identity matrices: the positions are the clip coordinates
+    VertexStream stream;
+    stream.positions = array_of(positions, 4, count);
+    stream.vertex_count = count;
+    ScreenMapping mapping;
+    mapping.planes.guard = {uniform(rng, 1.0f, 3.0f), uniform(rng, 1.0f, 3.0f)};
+    if (rng() % 2 != 0) {
+      mapping.planes.user_enabled = 0b101;
+      mapping.planes.user[0] = {0.3f, -1.0f, 0.2f, 0.5f};
+      mapping.planes.user[2] = {-1.0f, 0.0f, 0.4f, 1.0f};
+    }
+    mapping.viewport = {{uniform(rng, 0, 900), uniform(rng, 0, 700)},
+                        {uniform(rng, 10, 900), uniform(rng, 10, 700)},
+                        uniform(rng, 0.0f, 0.5f),
+                        uniform(rng, 0.25f, 0.75f)};
+    mapping.max_window_coordinate = rng() % 2 != 0 ? 2097152.0f : 1500.0f;
+    std::vector<ClipVertex> out(count);
+    std::vector<clip::VertexCodes> codes(count);
+    std::vector<WindowVertex> window(count);
+    process_vertices_lanes(state, make_transforms(state), nullptr, stream, 0, count, out.data(),
+                           {&mapping, codes.data(), window.data()});
+    for (std::size_t i = 0; i < count; ++i) {
+      clip::VertexCodes expected_code;
+      WindowVertex expected_window;
+      screen_vertex(mapping, out[i], expected_code, expected_window);
+      const clip::VertexCodes& code = codes[i];
+      ASSERT_EQ(code.valid, expected_code.valid) << i;
+      ASSERT_EQ(code.view_volume, expected_code.view_volume) << i;
+      ASSERT_EQ(code.guard_band, expected_code.guard_band) << i;
+      ASSERT_EQ(code.user, expected_code.user) << i;
+      ASSERT_EQ(code.windowed, expected_code.windowed) << i;
+      if (!code.windowed) continue;
+      expect_same_bits(glm::vec4(window[i].xy, window[i].z, window[i].inv_w),
+                       glm::vec4(expected_window.xy, expected_window.z, expected_window.inv_w),
+                       "window", i);
+      ASSERT_EQ(window[i].varyings, &out[i].varyings);
+    }
   }
 }
 
