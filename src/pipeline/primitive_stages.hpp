@@ -26,10 +26,15 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
 
 // A triangle set up once for the span loop, drawn in each tile it touches (tiled_draw.cpp):
 // the tiles then read one compact record each instead of the vertices, and the setup is not
-// repeated per tile. It points at the draw's window vertices.
+// repeated per tile. A draw writes one per visible triangle and reads it back in each of its
+// tiles, so it keeps only what the loop needs: the shading and weights, the edge functions
+// and the candidate pixels of the setup (raster::TriangleSetup), and whether the loop tests
+// the coverage itself (span_shading.hpp, kSmallTriangleSize).
 struct PreparedTriangle {
-  raster::TriangleSetup setup;
   SpanTriangle span;
+  raster::EdgeFunction edge[3];
+  PixelRect bounds;
+  bool small = false;
 };
 
 // Whether the draw's triangles can be prepared: the half-space rasterizer, the span loop's

@@ -76,14 +76,15 @@ HWY_INLINE hn::Vec<PixelTag> channel_bits(FloatVec v) {
   return hn::BitCast(PixelTag(), hn::ConvertTo(Int32Tag(), scaled));
 }
 
-HWY_INLINE Vec3Lanes interpolate3(const FloatVec weights[3], const glm::vec3 (&v)[3]) {
+// (w0 v0 + w1 v1) + w2 v2 of three xyz vectors stored one after the other.
+HWY_INLINE Vec3Lanes interpolate3(const FloatVec weights[3], const float* v) {
   const FloatTag df;
   Vec3Lanes r;
   FloatVec* out[3] = {&r.x, &r.y, &r.z};
   for (int c = 0; c < 3; ++c) {
-    *out[c] = hn::Add(hn::Add(hn::Mul(weights[0], hn::Set(df, v[0][c])),
-                              hn::Mul(weights[1], hn::Set(df, v[1][c]))),
-                      hn::Mul(weights[2], hn::Set(df, v[2][c])));
+    *out[c] = hn::Add(
+        hn::Add(hn::Mul(weights[0], hn::Set(df, v[c])), hn::Mul(weights[1], hn::Set(df, v[3 + c]))),
+        hn::Mul(weights[2], hn::Set(df, v[6 + c])));
   }
   return r;
 }
@@ -94,9 +95,9 @@ HWY_INLINE hn::Vec<PixelTag> phong_color(const SpanTriangle& t, const FloatVec p
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
   const shade::LightingConstants& lighting = *t.lighting;
   const shade::ConstantSide& side = lighting.sides[t.side];
-  const Vec3Lanes point = interpolate3(perspective, t.eye_position);
+  const Vec3Lanes point = interpolate3(perspective, t.vertex_values);
   // The interpolated normal renormalised; (0, 0, 1) where it is zero; flipped for the back.
-  Vec3Lanes normal = interpolate3(perspective, t.eye_normal);
+  Vec3Lanes normal = interpolate3(perspective, t.vertex_values + SpanTriangle::kEyeNormals);
   const FloatVec length = hn::Sqrt(lanes::dot3(normal, normal));
   const FloatMask has_length = length > zero;
   const FloatVec inv_length = hn::Div(one, length);
@@ -138,7 +139,7 @@ HWY_INLINE BlockConstants block_constants(const SpanState& state, const SpanTria
   c.dz2 = hn::Set(df, t.dz2);
   c.depth_offset = hn::Set(df, t.depth_offset);
   for (int k = 0; k < 3; ++k) {
-    for (int ch = 0; ch < 4; ++ch) c.color[k][ch] = hn::Set(df, t.color[k][ch]);
+    for (int ch = 0; ch < 4; ++ch) c.color[k][ch] = hn::Set(df, t.vertex_values[4 * k + ch]);
   }
   c.write_mask = hn::Set(du, state.write_mask);
   c.flat_color = hn::Set(du, t.flat_color);

@@ -26,16 +26,19 @@ struct SpanTriangle {
   float inv_w[3] = {};
   float z0 = 0.0f, dz1 = 0.0f, dz2 = 0.0f;  // z = z0 + s1 dz1 + s2 dz2, screen weights s
   float depth_offset = 0.0f;                // glPolygonOffset's, or 0
-  glm::vec4 color[3]{};                     // Gouraud: the vertex colours
-  std::uint32_t flat_color = 0;             // flat: the packed colour of every fragment
+  // What the shading interpolates, per vertex k: Gouraud the colours (rgba at 4k..4k+3),
+  // Phong the eye positions (xyz at 3k..3k+2) and eye normals (at 9 + 3k..). One array for
+  // either: a tiled draw keeps a SpanTriangle per visible triangle (PreparedTriangle).
+  float vertex_values[18] = {};
+  std::uint32_t flat_color = 0;  // flat: the packed colour of every fragment
   SpanShading shading = SpanShading::Flat;
-  // Phong: the vertices' eye positions and normals, the lighting (per-pixel lighting in the
-  // loop covers the state LightingConstants covers), the side lit and whether its normal is
-  // flipped (the back side of two-sided lighting).
-  glm::vec3 eye_position[3]{}, eye_normal[3]{};
+  // Phong: the lighting (per-pixel lighting in the loop covers the state LightingConstants
+  // covers), the side lit and whether its normal is flipped (the back of two-sided lighting).
   const shade::LightingConstants* lighting = nullptr;
-  int side = 0;
+  std::uint8_t side = 0;
   bool flip_normal = false;
+
+  static constexpr int kEyeNormals = 9;  // where Phong's normals start in vertex_values
 };
 
 // The draw's part of the loop's state.

@@ -237,7 +237,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
           const Preparation p = prepare_triangle(counting, vertices, codes, primitives[i], record);
           if (p == Preparation::Finished) continue;
           if (p == Preparation::Prepared) {
-            add_to_tiles(tiles_of_bounds(grid, record.setup.bounds), kRecordBit | prepared++);
+            add_to_tiles(tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
             continue;
           }
         }

@@ -124,7 +124,10 @@ void span_colors_of(const raster::TriangleSetup& t, glm::vec4 Varyings::*colors,
                     const glm::vec4& flat_color, SpanTriangle& s) {
   s.shading = colors != nullptr ? SpanShading::Gouraud : SpanShading::Flat;
   if (colors != nullptr) {
-    for (int k = 0; k < 3; ++k) s.color[k] = t.vertex[k]->varyings->*colors;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec4& color = t.vertex[k]->varyings->*colors;
+      for (int c = 0; c < 4; ++c) s.vertex_values[4 * k + c] = color[c];
+    }
   } else {
     // Read only for flat shading: `flat_color` is the provoking vertex's, one cache miss in
     // the draw's vertices away that Gouraud triangles need not pay.
@@ -136,8 +139,11 @@ void span_phong_of(const DrawContext& ctx, const raster::TriangleSetup& t, bool 
                    SpanTriangle& s) {
   s.shading = SpanShading::Phong;
   for (int k = 0; k < 3; ++k) {
-    s.eye_position[k] = t.vertex[k]->varyings->eye_position;
-    s.eye_normal[k] = t.vertex[k]->varyings->eye_normal;
+    const Varyings& v = *t.vertex[k]->varyings;
+    for (int c = 0; c < 3; ++c) {
+      s.vertex_values[3 * k + c] = v.eye_position[c];
+      s.vertex_values[SpanTriangle::kEyeNormals + 3 * k + c] = v.eye_normal[c];
+    }
   }
   s.lighting = ctx.phong;
   const bool back = !front_facing && ctx.state.light.two_sided;
@@ -186,12 +192,13 @@ bool is_small(const raster::TriangleSetup& t) {
 // The covered runs of the triangle inside the context's tile, through the span loop; a small
 // triangle of the half-space rasterizer through its coverage test in lanes instead
 // (shade_small_triangle: no runs to find, a few lanes of rows at once).
-void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const SpanTriangle& s) {
+void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const SpanTriangle& s,
+                         bool small) {
   const SpanTarget target{
       ctx.target.color_data(), static_cast<std::size_t>(ctx.target.row_length()),
       ctx.target.depth_data(), static_cast<std::size_t>(ctx.target.width()),
       ctx.tile_rect.x0,        ctx.tile_rect.x1};
-  if (ctx.state.raster == RasterMethod::HalfSpace && is_small(t)) {
+  if (ctx.state.raster == RasterMethod::HalfSpace && small) {
     const PixelRect r = raster::intersect(t.bounds, ctx.tile_rect);
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
     const raster::EdgeWalk walk(t, r);
@@ -227,7 +234,7 @@ void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const
 
 void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t, SpanTriangle& s) {
   span_geometry_of(ctx, t, s);
-  shade_covered_spans(ctx, t, s);
+  shade_covered_spans(ctx, t, s, is_small(t));
 }
 
 // Flat (`colors` null: `flat_color` everywhere) or Gouraud (`colors` interpolated) spans.
@@ -442,19 +449,25 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
     ++ctx.primitive_stats->triangles_culled;
     return Preparation::Finished;
   }
-  if (!raster::setup_triangle(*corners[0], *corners[1], *corners[2], ctx.clip_rect, out.setup)) {
+  raster::TriangleSetup setup;
+  if (!raster::setup_triangle(*corners[0], *corners[1], *corners[2], ctx.clip_rect, setup)) {
     return Preparation::Finished;
   }
   out.span = SpanTriangle{};
   const Varyings& provoking = vertices[primitive.provoking].varyings;
-  span_shading_of(ctx, out.setup, front_facing, shade::facing_color(provoking, front_facing),
-                  out.span);
-  span_geometry_of(ctx, out.setup, out.span);
+  span_shading_of(ctx, setup, front_facing, shade::facing_color(provoking, front_facing), out.span);
+  span_geometry_of(ctx, setup, out.span);
+  for (int i = 0; i < 3; ++i) out.edge[i] = setup.edge[i];
+  out.bounds = setup.bounds;
+  out.small = is_small(setup);
   return Preparation::Prepared;
 }
 
 void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle) {
-  shade_covered_spans(ctx, triangle.setup, triangle.span);
+  raster::TriangleSetup setup;  // what the coverage walk reads of it: edges and bounds
+  for (int i = 0; i < 3; ++i) setup.edge[i] = triangle.edge[i];
+  setup.bounds = triangle.bounds;
+  shade_covered_spans(ctx, setup, triangle.span, triangle.small);
 }
 
 }  // namespace softgl::pipeline
