@@ -7,6 +7,8 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include <cstring>
+
 #include "shade/lighting_lanes-inl.hpp"
 #include "vertex/vertex_lanes.hpp"
 
@@ -22,6 +24,8 @@ using FloatMask = hn::Mask<FloatTag>;
 using Int32Tag = hn::Rebind<std::int32_t, FloatTag>;
 using Int32Vec = hn::Vec<Int32Tag>;
 constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+// The interleaved results are copied into glm vectors byte for byte.
+static_assert(sizeof(glm::vec4) == 4 * sizeof(float) && sizeof(glm::vec3) == 3 * sizeof(float));
 
 // Components of `array` for vertices first..first+n-1, one vector per component; lanes past
 // n, and every lane of an empty array, take `fallback` (GL's current value).
@@ -153,19 +157,11 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
   const FloatTag df;
   const std::size_t lanes_total = hn::Lanes(df);
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-  // The results of one vector of vertices, a row of lanes per component, written back as
-  // ClipVertex records at the end of each step.
-  enum Row {
-    kClip = 0,         // 4 rows
-    kEyePosition = 4,  // 3
-    kEyeNormal = 7,    // 3
-    kTexcoord = 10,    // 4
-    kFront = 14,       // 4
-    kBack = 18,        // 4
-    kRows = 22
-  };
-  HWY_ALIGN float rows[kRows][kMaxLanes];
-  const auto store = [&](int row, FloatVec v) { hn::Store(v, df, rows[row]); };
+  // The results of one vector of vertices, interleaved (x0 y0 z0 w0 x1 ...) so that each
+  // vertex's vectors are copied into its ClipVertex whole, written back at the end of each
+  // step.
+  HWY_ALIGN float clip_out[4 * kMaxLanes], front_out[4 * kMaxLanes], back_out[4 * kMaxLanes],
+      texcoord_out[4 * kMaxLanes], position_out[3 * kMaxLanes], normal_out[3 * kMaxLanes];
 
   for (std::size_t first = begin; first < end; first += lanes_total) {
     const std::size_t n = std::min(lanes_total, end - first);
@@ -205,30 +201,21 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
       }
     }
 
-    for (int c = 0; c < 4; ++c) {
-      store(kClip + c, clip[c]);
-      store(kTexcoord + c, texcoord[c]);
-      store(kFront + c, front[c]);
-      store(kBack + c, back[c]);
-    }
-    const FloatVec position_rows[3] = {point.x, point.y, point.z};
-    const FloatVec normal_rows[3] = {normal.x, normal.y, normal.z};
-    for (int c = 0; c < 3; ++c) {
-      store(kEyePosition + c, position_rows[c]);
-      store(kEyeNormal + c, normal_rows[c]);
-    }
+    hn::StoreInterleaved4(clip[0], clip[1], clip[2], clip[3], df, clip_out);
+    hn::StoreInterleaved4(front[0], front[1], front[2], front[3], df, front_out);
+    hn::StoreInterleaved4(back[0], back[1], back[2], back[3], df, back_out);
+    hn::StoreInterleaved4(texcoord[0], texcoord[1], texcoord[2], texcoord[3], df, texcoord_out);
+    hn::StoreInterleaved3(point.x, point.y, point.z, df, position_out);
+    hn::StoreInterleaved3(normal.x, normal.y, normal.z, df, normal_out);
     for (std::size_t i = 0; i < n; ++i) {
       ClipVertex& v = out[first + i];
-      v.clip = {rows[kClip][i], rows[kClip + 1][i], rows[kClip + 2][i], rows[kClip + 3][i]};
       Varyings& o = v.varyings;
-      o.front_color = {rows[kFront][i], rows[kFront + 1][i], rows[kFront + 2][i],
-                       rows[kFront + 3][i]};
-      o.back_color = {rows[kBack][i], rows[kBack + 1][i], rows[kBack + 2][i], rows[kBack + 3][i]};
-      o.eye_position = {rows[kEyePosition][i], rows[kEyePosition + 1][i],
-                        rows[kEyePosition + 2][i]};
-      o.eye_normal = {rows[kEyeNormal][i], rows[kEyeNormal + 1][i], rows[kEyeNormal + 2][i]};
-      o.texcoord = {rows[kTexcoord][i], rows[kTexcoord + 1][i], rows[kTexcoord + 2][i],
-                    rows[kTexcoord + 3][i]};
+      std::memcpy(&v.clip, clip_out + 4 * i, sizeof(v.clip));
+      std::memcpy(&o.front_color, front_out + 4 * i, sizeof(o.front_color));
+      std::memcpy(&o.back_color, back_out + 4 * i, sizeof(o.back_color));
+      std::memcpy(&o.texcoord, texcoord_out + 4 * i, sizeof(o.texcoord));
+      std::memcpy(&o.eye_position, position_out + 3 * i, sizeof(o.eye_position));
+      std::memcpy(&o.eye_normal, normal_out + 3 * i, sizeof(o.eye_normal));
       o.front_secondary = glm::vec3(0.0f);
       o.back_secondary = glm::vec3(0.0f);
     }
