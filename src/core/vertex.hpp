@@ -47,12 +47,20 @@ struct ClipVertex {
 // vertex, the clipper's output, the end of a cut line) and it points at them: a draw makes a
 // window vertex per vertex, and a copy of the varyings would be four times its size. They
 // must outlive it.
-struct WindowVertex {
+//
+// It keeps copies of the varyings the span loop reads (pipeline/span_shading.hpp) in its own
+// cache line: a triangle reads its three window vertices for setup anyway, and the varyings
+// of a mesh's vertices, read in the mesh's order, are another cache miss each away.
+struct alignas(64) WindowVertex {
   glm::vec2 xy{0.0f};  // window coordinates in pixels, y up
   float z = 0.0f;      // window depth in [near, far] of glDepthRange
   float inv_w = 1.0f;  // 1 / w_clip, for perspective-correct interpolation
   const Varyings* varyings = nullptr;
+  glm::vec4 front_color{1.0f};             // varyings->front_color (Gouraud)
+  glm::vec3 eye_position{0.0f};            // varyings->eye_position (Phong)
+  glm::vec3 eye_normal{0.0f, 0.0f, 1.0f};  // varyings->eye_normal (Phong)
 };
+static_assert(sizeof(WindowVertex) == 64);
 
 // One draw's viewport transform (gl-rules "Coordinates"): window x, y = center + ndc * half_size,
 // window z = depth_scale * ndc z + depth_offset.
@@ -75,6 +83,9 @@ inline bool to_window(const ViewportTransform& t, const ClipVertex& v, WindowVer
   out.z = t.depth_scale * ndc.z + t.depth_offset;
   out.inv_w = inv_w;
   out.varyings = &v.varyings;
+  out.front_color = v.varyings.front_color;
+  out.eye_position = v.varyings.eye_position;
+  out.eye_normal = v.varyings.eye_normal;
   return std::isfinite(out.xy.x) && std::isfinite(out.xy.y) && std::isfinite(out.z);
 }
 

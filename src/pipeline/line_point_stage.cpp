@@ -85,6 +85,9 @@ bool keep_within_guard_band(const DrawContext& ctx, WindowVertex& a, WindowVerte
     const float qa = (1.0f - tf) * a.inv_w, qb = tf * b.inv_w;
     varyings = lerp_varyings(*a.varyings, *b.varyings, qa + qb > 0.0f ? qb / (qa + qb) : tf);
     v.varyings = &varyings;
+    v.front_color = varyings.front_color;
+    v.eye_position = varyings.eye_position;
+    v.eye_normal = varyings.eye_normal;
     return v;
   };
   const WindowVertex new_a = at(t0, cut_varyings[0]), new_b = at(t1, cut_varyings[1]);

@@ -146,6 +146,55 @@ HWY_INLINE BlockConstants block_constants(const SpanState& state, const SpanTria
   return c;
 }
 
+// weights_at for lanes at `offset` = x - x0 of the weight planes (exact integers as floats),
+// with `row` the lanes' row parts (WeightPlanes::row_part): screen weights, then
+// q_k = s_k / w_k times 1 / (q_0 + q_1 + q_2).
+HWY_INLINE void lane_weights(const BlockConstants& c, const FloatVec row[3], FloatVec offset,
+                             FloatVec screen[3], FloatVec perspective[3]) {
+  const FloatTag df;
+  for (int k = 0; k < 3; ++k) {
+    screen[k] = hn::Add(row[k], hn::Mul(c.dx[k], offset));
+    perspective[k] = hn::Mul(screen[k], c.inv_w[k]);
+  }
+  const FloatVec inv_sum =
+      hn::Div(hn::Set(df, 1.0f), hn::Add(hn::Add(perspective[0], perspective[1]), perspective[2]));
+  for (int k = 0; k < 3; ++k) perspective[k] = hn::Mul(perspective[k], inv_sum);
+}
+
+// fill_triangle's depth, then depth_passes' clamp and quantisation.
+HWY_INLINE FloatVec lane_depth(const SpanState& state, const BlockConstants& c,
+                               const FloatVec screen[3]) {
+  const FloatTag df;
+  [[maybe_unused]] const HalfTag dh;  // unused by the one-lane scalar target
+  const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  FloatVec z = hn::Add(c.z0, hn::Mul(screen[1], c.dz1));
+  z = hn::Add(hn::Add(z, hn::Mul(screen[2], c.dz2)), c.depth_offset);
+  const FloatVec clamped = hn::IfThenElse(hn::IsNaN(z), zero, hn::Min(hn::Max(z, zero), one));
+#if HWY_TARGET == HWY_SCALAR
+  return quantise_depth(df, clamped, state);
+#else
+  return hn::Combine(df, quantise_depth(dh, hn::UpperHalf(dh, clamped), state),
+                     quantise_depth(dh, hn::LowerHalf(dh, clamped), state));
+#endif
+}
+
+// The packed RGBA8 colour of the lanes.
+HWY_INLINE hn::Vec<PixelTag> lane_color(const SpanTriangle& t, const BlockConstants& c,
+                                        const FloatVec perspective[3]) {
+  const PixelTag du;
+  if (t.shading == SpanShading::Phong) return phong_color(t, perspective);
+  if (t.shading == SpanShading::Flat) return c.flat_color;
+  hn::Vec<PixelTag> packed = hn::Zero(du);
+  for (int ch = 0; ch < 4; ++ch) {
+    // interpolate: (p0 c0 + p1 c1) + p2 c2
+    const FloatVec value = hn::Add(
+        hn::Add(hn::Mul(perspective[0], c.color[0][ch]), hn::Mul(perspective[1], c.color[1][ch])),
+        hn::Mul(perspective[2], c.color[2][ch]));
+    packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(value), 8 * ch));
+  }
+  return packed;
+}
+
 // One block of lanes of row y from column x: the `covered` lanes weighted, depth-tested,
 // shaded and written. `row` holds the weights' row parts (WeightPlanes::row_part) of y;
 // `whole_block`: the block lies in the writable columns (SpanTarget). Returns how many lanes
@@ -155,33 +204,13 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
                                    FloatMask covered, bool whole_block, std::uint32_t* color_row,
                                    float* depth_row) {
   const FloatTag df;
-  [[maybe_unused]] const HalfTag dh;  // unused by the one-lane scalar target
   const PixelTag du;
-  const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-  const FloatVec offset = hn::Add(hn::Set(df, static_cast<float>(x - t.weights.x0)), c.lane);
-  // weights_at: screen weights, then q_k = s_k / w_k times 1 / (q_0 + q_1 + q_2).
   FloatVec screen[3], perspective[3];
-  for (int k = 0; k < 3; ++k) {
-    screen[k] = hn::Add(row[k], hn::Mul(c.dx[k], offset));
-    perspective[k] = hn::Mul(screen[k], c.inv_w[k]);
-  }
-  const FloatVec inv_sum =
-      hn::Div(one, hn::Add(hn::Add(perspective[0], perspective[1]), perspective[2]));
-  for (int k = 0; k < 3; ++k) perspective[k] = hn::Mul(perspective[k], inv_sum);
-
+  lane_weights(c, row, hn::Add(hn::Set(df, static_cast<float>(x - t.weights.x0)), c.lane), screen,
+               perspective);
   FloatMask pass = covered;
   if (state.depth_test) {
-    // fill_triangle's depth, then depth_passes (clamp, quantise, test, write).
-    FloatVec z = hn::Add(c.z0, hn::Mul(screen[1], c.dz1));
-    z = hn::Add(hn::Add(z, hn::Mul(screen[2], c.dz2)), c.depth_offset);
-    const FloatVec clamped = hn::IfThenElse(hn::IsNaN(z), zero, hn::Min(hn::Max(z, zero), one));
-#if HWY_TARGET == HWY_SCALAR
-    const FloatVec quantised = quantise_depth(df, clamped, state);
-#else
-    const FloatVec quantised =
-        hn::Combine(df, quantise_depth(dh, hn::UpperHalf(dh, clamped), state),
-                    quantise_depth(dh, hn::LowerHalf(dh, clamped), state));
-#endif
+    const FloatVec quantised = lane_depth(state, c, screen);
     const FloatVec stored =
         whole_block ? hn::LoadU(df, depth_row + x) : hn::MaskedLoad(covered, df, depth_row + x);
     pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
@@ -191,29 +220,73 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
       hn::BlendedStore(quantised, pass, df, depth_row + x);
     }
   }
-
   // Hidden blocks skip Phong's lighting; for flat and Gouraud the branch costs more than the
   // shading it would skip.
   if (t.shading == SpanShading::Phong && hn::AllFalse(df, pass)) return 0;
-  hn::Vec<PixelTag> packed = c.flat_color;
-  if (t.shading == SpanShading::Phong) {
-    packed = phong_color(t, perspective);
-  } else if (t.shading == SpanShading::Gouraud) {
-    packed = hn::Zero(du);
-    for (int ch = 0; ch < 4; ++ch) {
-      // interpolate: (p0 c0 + p1 c1) + p2 c2
-      const FloatVec value = hn::Add(
-          hn::Add(hn::Mul(perspective[0], c.color[0][ch]), hn::Mul(perspective[1], c.color[1][ch])),
-          hn::Mul(perspective[2], c.color[2][ch]));
-      packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(value), 8 * ch));
-    }
-  }
+  hn::Vec<PixelTag> packed = lane_color(t, c, perspective);
   const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
   if (state.write_mask != 0xFFFFFFFFu) {
     const hn::Vec<PixelTag> old = hn::MaskedLoad(write, du, color_row + x);
     packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
   }
   hn::BlendedStore(packed, write, du, color_row + x);
+  return hn::CountTrue(df, pass);
+}
+
+// Stamps of small triangles: 4 columns by lanes / 4 rows, lane i at (x + i % 4, y + i / 4),
+// read and written with gathers and scatters of the whole stamp at offsets from its first
+// pixel. Every lane is written back (the uncovered and hidden ones with the values just
+// read), so a stamp must lie in the caller's tile (ShadeSmallTriangle checks).
+struct StampConstants {
+  hn::Vec<Int32Tag> column, row;                 // i % 4, i / 4
+  hn::Vec<Int32Tag> depth_offset, color_offset;  // row * row length + column, per buffer
+};
+
+HWY_INLINE StampConstants stamp_constants(const SpanTarget& target) {
+  const Int32Tag di;
+  StampConstants s;
+  const hn::Vec<Int32Tag> lane = hn::Iota(di, 0);
+  s.column = hn::And(lane, hn::Set(di, 3));
+  s.row = hn::ShiftRight<2>(lane);
+  s.depth_offset = hn::Add(
+      hn::Mul(s.row, hn::Set(di, static_cast<std::int32_t>(target.depth_row_length))), s.column);
+  s.color_offset = hn::Add(
+      hn::Mul(s.row, hn::Set(di, static_cast<std::int32_t>(target.color_row_length))), s.column);
+  return s;
+}
+
+HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t,
+                                   const BlockConstants& c, const StampConstants& stamp, int x,
+                                   int y, FloatMask covered, std::uint32_t* color, float* depth) {
+  const FloatTag df;
+  const PixelTag du;
+  const Int32Tag di;
+  // row_part per lane: base + dy (y - y0), then the columns: the row path's operations.
+  const FloatVec lane_y = hn::ConvertTo(df, hn::Add(hn::Set(di, y - t.weights.y0), stamp.row));
+  FloatVec row[3];
+  for (int k = 0; k < 3; ++k) {
+    row[k] = hn::Add(hn::Set(df, t.weights.base[k]), hn::Mul(hn::Set(df, t.weights.dy[k]), lane_y));
+  }
+  FloatVec screen[3], perspective[3];
+  lane_weights(c, row, hn::ConvertTo(df, hn::Add(hn::Set(di, x - t.weights.x0), stamp.column)),
+               screen, perspective);
+  FloatMask pass = covered;
+  if (state.depth_test) {
+    const FloatVec quantised = lane_depth(state, c, screen);
+    const FloatVec stored = hn::GatherIndex(df, depth, stamp.depth_offset);
+    pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
+    if (state.depth_write) {
+      hn::ScatterIndex(hn::IfThenElse(pass, quantised, stored), df, depth, stamp.depth_offset);
+    }
+  }
+  if (hn::AllFalse(df, pass)) return 0;
+  hn::Vec<PixelTag> packed = lane_color(t, c, perspective);
+  const hn::Vec<PixelTag> old = hn::GatherIndex(du, color, stamp.color_offset);
+  if (state.write_mask != 0xFFFFFFFFu) {
+    packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
+  }
+  hn::ScatterIndex(hn::IfThenElse(hn::RebindMask(du, pass), packed, old), du, color,
+                   stamp.color_offset);
   return hn::CountTrue(df, pass);
 }
 
@@ -260,8 +333,48 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
   const hn::Vec<Int32Tag> lane = hn::Iota(di, 0);
   hn::Vec<Int32Tag> step_x[3];
   for (int i = 0; i < 3; ++i) step_x[i] = hn::Set(di, e.step_x[i]);
-  std::int32_t row_edge[3] = {e.origin[0], e.origin[1], e.origin[2]};
   std::uint64_t passed = 0, generated = 0;
+
+  // Stamps (StampConstants) where the lanes make at least two rows of four and every stamp
+  // over the triangle's pixels lies in the caller's tile: one stamp for a triangle of up to
+  // 4 x 4 pixels (AVX-512), where rows would take four blocks of lanes, mostly empty.
+  const int stamp_rows = static_cast<int>(lanes / 4);
+  const int stamps_x1 = e.x0 + (e.x1 - e.x0 + 3) / 4 * 4;
+  const int stamps_y1 =
+      stamp_rows > 0 ? e.y0 + (e.y1 - e.y0 + stamp_rows - 1) / stamp_rows * stamp_rows : 0;
+  if (lanes >= 8 && e.x0 >= target.writable_x0 && stamps_x1 <= target.writable_x1 &&
+      e.y0 >= target.writable_y0 && stamps_y1 <= target.writable_y1) {
+    const StampConstants stamp = stamp_constants(target);
+    hn::Vec<Int32Tag> step_y[3];
+    for (int i = 0; i < 3; ++i) step_y[i] = hn::Set(di, e.step_y[i]);
+    for (int y = e.y0; y < e.y1; y += stamp_rows) {
+      for (int x = e.x0; x < e.x1; x += 4) {
+        // The exact edge tests at each lane's pixel, as in the rows below.
+        hn::Vec<Int32Tag> any_negative = hn::Zero(di);
+        for (int i = 0; i < 3; ++i) {
+          const std::int32_t corner =
+              e.origin[i] + e.step_x[i] * (x - e.x0) + e.step_y[i] * (y - e.y0);
+          any_negative = hn::Or(
+              any_negative, hn::Add(hn::Add(hn::Set(di, corner), hn::Mul(step_x[i], stamp.column)),
+                                    hn::Mul(step_y[i], stamp.row)));
+        }
+        const auto in_box =
+            hn::And(stamp.column < hn::Set(di, e.x1 - x), stamp.row < hn::Set(di, e.y1 - y));
+        const FloatMask covered =
+            hn::RebindMask(df, hn::And(any_negative > hn::Set(di, -1), in_box));
+        if (hn::AllFalse(df, covered)) continue;
+        generated += hn::CountTrue(df, covered);
+        passed +=
+            shade_stamp(state, t, c, stamp, x, y, covered,
+                        target.color + static_cast<std::size_t>(y) * target.color_row_length + x,
+                        target.depth + static_cast<std::size_t>(y) * target.depth_row_length + x);
+      }
+    }
+    *fragments = generated;
+    return passed;
+  }
+
+  std::int32_t row_edge[3] = {e.origin[0], e.origin[1], e.origin[2]};
   for (int y = e.y0; y < e.y1; ++y) {
     FloatVec row[3];
     for (int k = 0; k < 3; ++k) row[k] = hn::Set(df, t.weights.row_part(k, y));

@@ -70,6 +70,9 @@ struct SpanTarget {
   float* depth = nullptr;
   std::size_t depth_row_length = 0;
   int writable_x0 = 0, writable_x1 = 0;
+  // Rows [writable_y0, writable_y1) likewise: a small triangle's stamps (ShadeSmallTriangle)
+  // write whole stamps of pixels, and take the rows' path where a stamp would leave them.
+  int writable_y0 = 0, writable_y1 = 0;
 };
 
 // A triangle small enough for the loop to test its coverage itself, lanes at a time, instead

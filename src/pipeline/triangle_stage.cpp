@@ -125,7 +125,9 @@ void span_colors_of(const raster::TriangleSetup& t, glm::vec4 Varyings::*colors,
   s.shading = colors != nullptr ? SpanShading::Gouraud : SpanShading::Flat;
   if (colors != nullptr) {
     for (int k = 0; k < 3; ++k) {
-      const glm::vec4& color = t.vertex[k]->varyings->*colors;
+      const glm::vec4& color = colors == &Varyings::front_color
+                                   ? t.vertex[k]->front_color  // the window vertex's copy
+                                   : t.vertex[k]->varyings->*colors;
       for (int c = 0; c < 4; ++c) s.vertex_values[4 * k + c] = color[c];
     }
   } else {
@@ -139,7 +141,7 @@ void span_phong_of(const DrawContext& ctx, const raster::TriangleSetup& t, bool 
                    SpanTriangle& s) {
   s.shading = SpanShading::Phong;
   for (int k = 0; k < 3; ++k) {
-    const Varyings& v = *t.vertex[k]->varyings;
+    const WindowVertex& v = *t.vertex[k];  // its copies of the eye position and normal
     for (int c = 0; c < 3; ++c) {
       s.vertex_values[3 * k + c] = v.eye_position[c];
       s.vertex_values[SpanTriangle::kEyeNormals + 3 * k + c] = v.eye_normal[c];
@@ -197,7 +199,8 @@ void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const
   const SpanTarget target{
       ctx.target.color_data(), static_cast<std::size_t>(ctx.target.row_length()),
       ctx.target.depth_data(), static_cast<std::size_t>(ctx.target.width()),
-      ctx.tile_rect.x0,        ctx.tile_rect.x1};
+      ctx.tile_rect.x0,        ctx.tile_rect.x1,
+      ctx.tile_rect.y0,        ctx.tile_rect.y1};
   if (ctx.state.raster == RasterMethod::HalfSpace && small) {
     const PixelRect r = raster::intersect(t.bounds, ctx.tile_rect);
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;

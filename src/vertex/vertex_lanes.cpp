@@ -146,7 +146,11 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
     w.xy = {window_rows[0][i], window_rows[1][i]};
     w.z = window_rows[2][i];
     w.inv_w = window_rows[3][i];
-    w.varyings = &out[first + i].varyings;
+    const Varyings& varyings = out[first + i].varyings;  // just written: in the cache
+    w.varyings = &varyings;
+    w.front_color = varyings.front_color;
+    w.eye_position = varyings.eye_position;
+    w.eye_normal = varyings.eye_normal;
   }
 }
 

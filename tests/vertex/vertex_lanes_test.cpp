@@ -207,6 +207,9 @@ TEST(VertexLanes, OutcodesAndWindowVerticesAreScreenVertexs) {
                        glm::vec4(expected_window.xy, expected_window.z, expected_window.inv_w),
                        "window", i);
       ASSERT_EQ(window[i].varyings, &out[i].varyings);
+      ASSERT_EQ(window[i].front_color, out[i].varyings.front_color);  // the span loop's copies
+      ASSERT_EQ(window[i].eye_position, out[i].varyings.eye_position);
+      ASSERT_EQ(window[i].eye_normal, out[i].varyings.eye_normal);
     }
   }
 }
