@@ -169,12 +169,15 @@ bool direct_arrays(const Context& c, std::span<const std::size_t> elements,
   }
   bool in_order = range == elements.size();
   for (std::size_t i = 0; in_order && i < elements.size(); ++i) in_order = elements[i] == *lo + i;
-  indices.clear();
   if (in_order) {
+    indices.clear();
     s.vertex_count = range;
   } else {
-    indices.reserve(elements.size());
-    for (const std::size_t e : elements) indices.push_back(static_cast<std::uint32_t>(e - *lo));
+    indices.resize(elements.size());  // not cleared first: no zero-fill of a same-sized list
+    const std::size_t first = *lo;
+    for (std::size_t i = 0; i < elements.size(); ++i) {
+      indices[i] = static_cast<std::uint32_t>(elements[i] - first);
+    }
     s.indices = indices;
   }
   return true;

@@ -34,10 +34,16 @@ void validate(const DrawCall& call, const Framebuffer& target) {
     throw Error("draw: " + std::to_string(s.vertex_count) + " vertices requested but only " +
                 std::to_string(available) + " positions given");
   }
-  for (const std::uint32_t index : s.indices) {
-    if (index >= available) {
-      throw Error("draw: index " + std::to_string(index) + " is out of range (" +
-                  std::to_string(available) + " positions)");
+  // The largest index first (one pass without a branch per index), the offender only if
+  // there is one: a mesh's millions of indices are checked once per draw.
+  std::uint32_t largest = 0;
+  for (const std::uint32_t index : s.indices) largest = std::max(largest, index);
+  if (!s.indices.empty() && largest >= available) {
+    for (const std::uint32_t index : s.indices) {
+      if (index >= available) {
+        throw Error("draw: index " + std::to_string(index) + " is out of range (" +
+                    std::to_string(available) + " positions)");
+      }
     }
   }
   for (const AttributeArray* a : {&s.normals, &s.colors, &s.texcoords}) {

@@ -168,8 +168,10 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
     error = GL_INVALID_ENUM;
   else if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
     error = GL_INVALID_ENUM;
+  // Resized, not cleared first: a frame drawing the same mesh again writes the list over
+  // without zero-filling it.
   std::vector<std::size_t>& list = c->element_scratch;
-  list.clear();
+  bool listed = false;
   if (error == GL_NO_ERROR) {
     // Section 2.9.2: with an element array buffer bound, `indices` is an offset into it.
     const void* base = indices;
@@ -182,14 +184,24 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
     }
     const std::size_t size = static_cast<std::size_t>(component_size(type));
     if (static_cast<std::size_t>(count) * size <= available) {
-      const auto* bytes = static_cast<const unsigned char*>(base);
-      for (GLsizei i = 0; i < count; ++i) {
-        GLuint index = 0;  // exact for every index type (a float would round above 2^24)
-        std::memcpy(&index, bytes + static_cast<std::size_t>(i) * size, size);  // little endian
-        list.push_back(index);
-      }
+      listed = true;
+      // One loop per index type (the element list of a large mesh is millions long): the
+      // indices are read as the unsigned integers they are, whatever their alignment.
+      list.resize(static_cast<std::size_t>(count));
+      const auto widen = [&]<class Index>(Index) {
+        const auto* bytes = static_cast<const unsigned char*>(base);
+        for (std::size_t i = 0; i < list.size(); ++i) {
+          Index index;
+          std::memcpy(&index, bytes + i * sizeof(Index), sizeof(Index));
+          list[i] = index;
+        }
+      };
+      if (type == GL_UNSIGNED_BYTE) widen(GLubyte{});
+      if (type == GL_UNSIGNED_SHORT) widen(GLushort{});
+      if (type == GL_UNSIGNED_INT) widen(GLuint{});
     }
   }
+  if (!listed) list.clear();
   draw_elements_now(*c, error, mode, list);
 }
 
