@@ -144,7 +144,8 @@ bool view_of(const Context& c, const ClientArray& a, std::size_t first, std::siz
 }  // namespace
 
 bool direct_arrays(const Context& c, std::span<const std::size_t> elements,
-                   std::vector<std::uint32_t>& indices, DirectArrays& out) {
+                   std::vector<std::uint32_t>& indices, DirectArrays& out,
+                   const ElementRange* known_range) {
   out = DirectArrays{};
   out.stream.current_normal = c.current_normal;
   out.stream.current_color = c.current_color;
@@ -153,7 +154,14 @@ bool direct_arrays(const Context& c, std::span<const std::size_t> elements,
     out.draws_nothing = true;  // section 2.8: without positions nothing is drawn
     return true;
   }
-  const auto [lo, hi] = std::minmax_element(elements.begin(), elements.end());
+  ElementRange found;
+  if (known_range == nullptr) {
+    const auto [lo, hi] = std::minmax_element(elements.begin(), elements.end());
+    found = {*lo, *hi};
+  }
+  const ElementRange& bounds = known_range != nullptr ? *known_range : found;
+  const std::size_t* lo = &bounds.smallest;
+  const std::size_t* hi = &bounds.largest;
   const std::size_t range = *hi - *lo + 1;
   if (range > 2 * elements.size() + 1024 || range > UINT32_MAX) return false;  // sparse
   if (*hi >= elements_in_buffers(c)) {  // as gather_*: an element the buffers lack

@@ -43,8 +43,13 @@ struct DirectArrays {
 // True when every enabled array holds aligned floats and `elements` are dense (their range at
 // most about twice their count): then `out` views the arrays, and `indices` (reused scratch)
 // holds the elements relative to the smallest unless they are in order. False: gather them.
+// `range`, where the caller knows them: the smallest and largest element (else found here).
+struct ElementRange {
+  std::size_t smallest = 0, largest = 0;
+};
 bool direct_arrays(const Context& c, std::span<const std::size_t> elements,
-                   std::vector<std::uint32_t>& indices, DirectArrays& out);
+                   std::vector<std::uint32_t>& indices, DirectArrays& out,
+                   const ElementRange* range = nullptr);
 
 // Sets the arrays glInterleavedArrays(format) describes (table 2.5); false for an unknown format.
 bool set_interleaved_arrays(Context& c, GLenum format, GLsizei stride, const void* pointer);

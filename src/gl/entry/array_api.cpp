@@ -71,14 +71,14 @@ bool reads_mapped_buffer(const Context& c) {
 }
 
 // Reads `indices` from the arrays now and draws them when the command executes.
-void draw_elements_now(Context& c, GLenum error, GLenum mode,
-                       std::span<const std::size_t> indices) {
+void draw_elements_now(Context& c, GLenum error, GLenum mode, std::span<const std::size_t> indices,
+                       const ElementRange* range = nullptr) {
   if (error == GL_NO_ERROR && reads_mapped_buffer(c)) error = GL_INVALID_OPERATION;
   // Drawn at once (not into a display list) from float arrays: the pipeline reads the arrays
   // themselves (direct_arrays), nothing is copied.
   if (error == GL_NO_ERROR && c.compiling_list == 0 && !c.in_begin_end) {
     DirectArrays direct;
-    if (direct_arrays(c, indices, c.direct_indices, direct)) {
+    if (direct_arrays(c, indices, c.direct_indices, direct, range)) {
       call<kCompiled>([&](Context& ctx) {
         if (!direct.draws_nothing) ctx.draw_stream(static_cast<PrimitiveType>(mode), direct.stream);
       });
@@ -172,6 +172,7 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
   // without zero-filling it.
   std::vector<std::size_t>& list = c->element_scratch;
   bool listed = false;
+  ElementRange range{SIZE_MAX, 0};  // found while the list is made
   if (error == GL_NO_ERROR) {
     // Section 2.9.2: with an element array buffer bound, `indices` is an offset into it.
     const void* base = indices;
@@ -194,6 +195,8 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
           Index index;
           std::memcpy(&index, bytes + i * sizeof(Index), sizeof(Index));
           list[i] = index;
+          range.smallest = std::min<std::size_t>(range.smallest, index);
+          range.largest = std::max<std::size_t>(range.largest, index);
         }
       };
       if (type == GL_UNSIGNED_BYTE) widen(GLubyte{});
@@ -202,7 +205,7 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
     }
   }
   if (!listed) list.clear();
-  draw_elements_now(*c, error, mode, list);
+  draw_elements_now(*c, error, mode, list, listed && !list.empty() ? &range : nullptr);
 }
 
 }  // namespace
