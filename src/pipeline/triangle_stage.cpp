@@ -418,6 +418,25 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
   }
 }
 
+namespace {
+
+// A triangle of at most kTinyCandidates candidate pixels that covers none of their centres
+// (the exact edge tests of raster::for_each_covered_pixel). Triangles of about a pixel miss
+// every centre about half the time (measured: 334k of 711k set-up triangles a frame of
+// tiny_1m); found here, they take no record, no bin entry and no tile's time.
+constexpr int kTinyCandidates = 4;
+
+bool misses_every_centre(const raster::TriangleSetup& t) {
+  const PixelRect& b = t.bounds;
+  if ((b.x1 - b.x0) * (b.y1 - b.y0) > kTinyCandidates) return false;
+  bool covered = false;
+  raster::for_each_covered_pixel(t, b,
+                                 [&](int, int, const raster::EdgeValues&) { covered = true; });
+  return !covered;
+}
+
+}  // namespace
+
 bool prepares_triangles(const DrawContext& ctx) {
   const DrawState& state = ctx.state;
   return state.raster == RasterMethod::HalfSpace && spans_shade(ctx) && !state.show_culled_as &&
@@ -454,6 +473,10 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
   }
   raster::TriangleSetup setup;
   if (!raster::setup_triangle(*corners[0], *corners[1], *corners[2], ctx.clip_rect, setup)) {
+    return Preparation::Finished;
+  }
+  if (misses_every_centre(setup)) {  // rasterized, as the serial loop counts it, to no pixel
+    ++ctx.primitive_stats->triangles_rasterized;
     return Preparation::Finished;
   }
   out.span = SpanTriangle{};
