@@ -1,5 +1,5 @@
 // The threaded draw (DrawExecution::threads > 1: vertex processing in parallel, primitives
-// binned to 64x64 tiles drawn in parallel) gives the same colour and depth bytes and the same
+// binned to screen tiles drawn in parallel) gives the same colour and depth bytes and the same
 // DrawStats as the serial loop, for every thread count, over random scenes that exercise each
 // stage: clipping (near plane, guard band, user planes), culling, every primitive type, wide
 // lines, large points, polygon modes, blending, depth, scissor, fog, textures,
@@ -11,6 +11,7 @@
 #include <random>
 
 #include "draw_helpers.hpp"
+#include "pipeline/tiled_draw.hpp"
 
 namespace softgl {
 namespace {
@@ -145,8 +146,9 @@ void expect_same(const Result& a, const Result& b) {
 }
 
 TEST(Threads, EveryThreadCountDrawsTheSameBytesAndCounts) {
-  // 211 x 150: tiles of 64 that do not divide the frame, so edge tiles are partial.
-  constexpr int kWidth = 211, kHeight = 150;
+  // 300 x 200: 3 x 2 tiles of 128 that do not divide the frame, so edge tiles are partial.
+  static_assert(pipeline::kTileSize == 128, "pick a frame of several partial tiles");
+  constexpr int kWidth = 300, kHeight = 200;
   for (std::uint32_t seed = 0; seed < 96; ++seed) {
     SCOPED_TRACE(seed);
     const Scene scene = random_scene(seed, kWidth, kHeight);
