@@ -69,6 +69,17 @@ struct TileRange {
   bool rejected = false;  // trivially rejected (the text's case 2)
 };
 
+// The tiles that pixels `bounds` (inside the clip rect) fall in.
+TileRange tiles_of_bounds(const TileGrid& grid, const PixelRect& bounds) {
+  const PixelRect& a = grid.area;
+  return {(bounds.x0 - a.x0) / kTileSize,
+          (bounds.y0 - a.y0) / kTileSize,
+          (bounds.x1 - 1 - a.x0) / kTileSize + 1,
+          (bounds.y1 - 1 - a.y0) / kTileSize + 1,
+          false,
+          false};
+}
+
 TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid, std::span<const VertexCodes> codes,
                    const assembly::Primitive& p) {
   clip::Outcode all_outside = 0xff, needs_clipping = 0;
@@ -105,12 +116,7 @@ TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid, std::span<const
     box.y1 = to_int(std::ceil(y1 + margin) + 1.0f, a.y0, a.y1);
     if (box.x0 >= box.x1 || box.y0 >= box.y1) return {};  // off the target: writes nothing
   }
-  return {(box.x0 - a.x0) / kTileSize,
-          (box.y0 - a.y0) / kTileSize,
-          (box.x1 - 1 - a.x0) / kTileSize + 1,
-          (box.y1 - 1 - a.y0) / kTileSize + 1,
-          false,
-          false};
+  return tiles_of_bounds(grid, box);
 }
 
 // A tile's records are scattered through its chunks' arrays (the bins hold what touches the
@@ -123,17 +129,6 @@ void prefetch_record(const PreparedTriangle& record) {
   for (std::size_t offset = 0; offset < sizeof(PreparedTriangle); offset += 64) {
     __builtin_prefetch(bytes + offset);
   }
-}
-
-// The tiles a prepared triangle's candidate pixels (inside the clip rect) fall in.
-TileRange tiles_of_bounds(const TileGrid& grid, const PixelRect& bounds) {
-  const PixelRect& a = grid.area;
-  return {(bounds.x0 - a.x0) / kTileSize,
-          (bounds.y0 - a.y0) / kTileSize,
-          (bounds.x1 - 1 - a.x0) / kTileSize + 1,
-          (bounds.y1 - 1 - a.y0) / kTileSize + 1,
-          false,
-          false};
 }
 
 void dispatch(DrawContext& ctx, std::span<const ClipVertex> vertices,
