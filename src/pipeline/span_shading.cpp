@@ -225,6 +225,16 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
   if (t.shading == SpanShading::Phong && hn::AllFalse(df, pass)) return 0;
   hn::Vec<PixelTag> packed = lane_color(t, c, perspective);
   const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
+  // A whole block is read, blended and written whole, as its depth is: AVX2's masked store
+  // (vpmaskmovd) is slow on AMD (layers flat, 2 threads: 49.8 -> 27.7 ms, min of 6 runs).
+  if (whole_block) {
+    const hn::Vec<PixelTag> old = hn::LoadU(du, color_row + x);
+    if (state.write_mask != 0xFFFFFFFFu) {
+      packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
+    }
+    hn::StoreU(hn::IfThenElse(write, packed, old), du, color_row + x);
+    return hn::CountTrue(df, pass);
+  }
   if (state.write_mask != 0xFFFFFFFFu) {
     const hn::Vec<PixelTag> old = hn::MaskedLoad(write, du, color_row + x);
     packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
@@ -234,30 +244,62 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
 }
 
 // Stamps of small triangles: 4 columns by lanes / 4 rows, lane i at (x + i % 4, y + i / 4),
-// read and written with gathers and scatters of the whole stamp at offsets from its first
-// pixel. Every lane is written back (the uncovered and hidden ones with the values just
-// read), so a stamp must lie in the caller's tile (ShadeSmallTriangle checks).
+// read and written as one 4-pixel (128-bit) piece of each row (load_stamp, store_stamp).
+// Every lane is written back (the uncovered and hidden ones with the values just read), so a
+// stamp must lie in the caller's tile (ShadeSmallTriangle checks).
 struct StampConstants {
-  hn::Vec<Int32Tag> column, row;                 // i % 4, i / 4
-  hn::Vec<Int32Tag> depth_offset, color_offset;  // row * row length + column, per buffer
+  hn::Vec<Int32Tag> column, row;  // i % 4, i / 4
 };
 
-HWY_INLINE StampConstants stamp_constants(const SpanTarget& target) {
+HWY_INLINE StampConstants stamp_constants() {
   const Int32Tag di;
   StampConstants s;
   const hn::Vec<Int32Tag> lane = hn::Iota(di, 0);
   s.column = hn::And(lane, hn::Set(di, 3));
   s.row = hn::ShiftRight<2>(lane);
-  s.depth_offset = hn::Add(
-      hn::Mul(s.row, hn::Set(di, static_cast<std::int32_t>(target.depth_row_length))), s.column);
-  s.color_offset = hn::Add(
-      hn::Mul(s.row, hn::Set(di, static_cast<std::int32_t>(target.color_row_length))), s.column);
   return s;
+}
+
+// The stamp at `p`, rows `row_length` apart: the lower half of the lanes holds the first
+// rows. Row pieces, not gathers and scatters: on AVX2 (AMD EPYC) gathers are slow and
+// scatters are emulated lane by lane; bunny Phong, 2 threads, 1920x1080, medians of 5
+// interleaved runs: 23.9 ms with gathers/scatters, 19.2 ms with row pieces.
+template <class D, class T>
+HWY_INLINE hn::Vec<D> load_stamp(D d, const T* p, std::size_t row_length) {
+#if HWY_TARGET == HWY_SCALAR  // no halves; stamps are never taken with one lane
+  return hn::LoadU(d, p + 0 * row_length);
+#else
+  if constexpr (hn::MaxLanes(D()) <= 4) {
+    return hn::LoadU(d, p);
+  } else {
+    const hn::Half<D> dh;
+    const std::size_t half_rows = hn::MaxLanes(dh) / 4;
+    return hn::Combine(d, load_stamp(dh, p + half_rows * row_length, row_length),
+                       load_stamp(dh, p, row_length));
+  }
+#endif
+}
+
+template <class D, class T>
+HWY_INLINE void store_stamp(D d, hn::Vec<D> v, T* p, std::size_t row_length) {
+#if HWY_TARGET == HWY_SCALAR
+  hn::StoreU(v, d, p + 0 * row_length);
+#else
+  if constexpr (hn::MaxLanes(D()) <= 4) {
+    hn::StoreU(v, d, p);
+  } else {
+    const hn::Half<D> dh;
+    const std::size_t half_rows = hn::MaxLanes(dh) / 4;
+    store_stamp(dh, hn::LowerHalf(dh, v), p, row_length);
+    store_stamp(dh, hn::UpperHalf(dh, v), p + half_rows * row_length, row_length);
+  }
+#endif
 }
 
 HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t,
                                    const BlockConstants& c, const StampConstants& stamp, int x,
-                                   int y, FloatMask covered, std::uint32_t* color, float* depth) {
+                                   int y, FloatMask covered, const SpanTarget& target,
+                                   std::uint32_t* color, float* depth) {
   const FloatTag df;
   const PixelTag du;
   const Int32Tag di;
@@ -273,20 +315,20 @@ HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t
   FloatMask pass = covered;
   if (state.depth_test) {
     const FloatVec quantised = lane_depth(state, c, screen);
-    const FloatVec stored = hn::GatherIndex(df, depth, stamp.depth_offset);
+    const FloatVec stored = load_stamp(df, depth, target.depth_row_length);
     pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
     if (state.depth_write) {
-      hn::ScatterIndex(hn::IfThenElse(pass, quantised, stored), df, depth, stamp.depth_offset);
+      store_stamp(df, hn::IfThenElse(pass, quantised, stored), depth, target.depth_row_length);
     }
   }
   if (hn::AllFalse(df, pass)) return 0;
   hn::Vec<PixelTag> packed = lane_color(t, c, perspective);
-  const hn::Vec<PixelTag> old = hn::GatherIndex(du, color, stamp.color_offset);
+  const hn::Vec<PixelTag> old = load_stamp(du, color, target.color_row_length);
   if (state.write_mask != 0xFFFFFFFFu) {
     packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
   }
-  hn::ScatterIndex(hn::IfThenElse(hn::RebindMask(du, pass), packed, old), du, color,
-                   stamp.color_offset);
+  store_stamp(du, hn::IfThenElse(hn::RebindMask(du, pass), packed, old), color,
+              target.color_row_length);
   return hn::CountTrue(df, pass);
 }
 
@@ -344,7 +386,7 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
       stamp_rows > 0 ? e.y0 + (e.y1 - e.y0 + stamp_rows - 1) / stamp_rows * stamp_rows : 0;
   if (lanes >= 8 && e.x0 >= target.writable_x0 && stamps_x1 <= target.writable_x1 &&
       e.y0 >= target.writable_y0 && stamps_y1 <= target.writable_y1) {
-    const StampConstants stamp = stamp_constants(target);
+    const StampConstants stamp = stamp_constants();
     hn::Vec<Int32Tag> step_y[3];
     for (int i = 0; i < 3; ++i) step_y[i] = hn::Set(di, e.step_y[i]);
     for (int y = e.y0; y < e.y1; y += stamp_rows) {
@@ -365,7 +407,7 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
         if (hn::AllFalse(df, covered)) continue;
         generated += hn::CountTrue(df, covered);
         passed +=
-            shade_stamp(state, t, c, stamp, x, y, covered,
+            shade_stamp(state, t, c, stamp, x, y, covered, target,
                         target.color + static_cast<std::size_t>(y) * target.color_row_length + x,
                         target.depth + static_cast<std::size_t>(y) * target.depth_row_length + x);
       }
