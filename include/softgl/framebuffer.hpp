@@ -12,6 +12,14 @@
 
 namespace softgl {
 
+// A clear of the whole buffer not yet written (Framebuffer::clear_color, clear_depth).
+struct PendingClear {
+  bool color = false, depth = false;
+  std::uint32_t color_value = 0;  // packed RGBA8
+  float depth_value = 1.0f;
+  bool any() const { return color || depth; }
+};
+
 class Framebuffer {
  public:
   // The largest width or height accepted (GL_MAX_VIEWPORT_DIMS of many drivers); larger sizes
@@ -38,12 +46,41 @@ class Framebuffer {
   // glClearDepth + glClear(GL_DEPTH_BUFFER_BIT); 1.0 is the far plane.
   void clear_depth(float depth = 1.0f, const std::optional<PixelRect>& scissor = std::nullopt);
 
+  // Deferred clears. A clear of every pixel (all channels, no scissor or one covering the
+  // buffer) is only recorded; it is written when the pixels are next read or written through
+  // any accessor below, or by a tiled draw, each tile as it starts (take_pending_clear,
+  // apply_clear), while the tile is in the cache (docs/ARCHITECTURE.md "Clears"). Writing
+  // the pending clear from a const accessor makes a framebuffer with one unsafe to read from
+  // two threads at once; draw() takes or writes it before its threads start.
+  bool has_pending_clear() const { return pending_.any(); }
+  // The pending clear, no longer pending: the caller writes it (apply_clear) to every pixel.
+  PendingClear take_pending_clear();
+  // Writes `clear` to the pixels of `rect` (inside the buffer).
+  void apply_clear(const PendingClear& clear, const PixelRect& rect) const;
+  // Writes the pending clear, if any, to every pixel. Called by the accessors; the GL layer
+  // calls it where OSMesa's user reads the buffer's memory (glFinish, glFlush, ...).
+  void resolve_pending_clear() const {
+    if (pending_.any()) write_pending_clear();
+  }
+
   // Pixels packed as bytes R, G, B, A in memory order, row_length() pixels per row.
-  std::uint32_t* color_data() { return color_; }
-  const std::uint32_t* color_data() const { return color_; }
+  std::uint32_t* color_data() {
+    resolve_pending_clear();
+    return color_;
+  }
+  const std::uint32_t* color_data() const {
+    resolve_pending_clear();
+    return color_;
+  }
   int row_length() const { return row_length_; }
-  float* depth_data() { return depth_.data(); }
-  const float* depth_data() const { return depth_.data(); }
+  float* depth_data() {
+    resolve_pending_clear();
+    return depth_.data();
+  }
+  const float* depth_data() const {
+    resolve_pending_clear();
+    return depth_.data();
+  }
 
   // Overdraw counting for `softgl render --show overdraw`: once enabled, every fragment the
   // rasterizer generates for a pixel (before the depth test) increments its count.
@@ -53,9 +90,15 @@ class Framebuffer {
   }
   const std::vector<std::uint32_t>& fragment_count_buffer() const { return fragment_counts_; }
 
-  std::uint32_t pixel(int x, int y) const { return color_[index(x, y)]; }
+  std::uint32_t pixel(int x, int y) const {
+    resolve_pending_clear();
+    return color_[index(x, y)];
+  }
   glm::u8vec4 rgba(int x, int y) const;
-  float depth(int x, int y) const { return depth_[depth_index(x, y)]; }
+  float depth(int x, int y) const {
+    resolve_pending_clear();
+    return depth_[depth_index(x, y)];
+  }
   // Index of pixel (x, y) in color_data().
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(row_length_) +
@@ -68,6 +111,8 @@ class Framebuffer {
   }
 
  private:
+  void write_pending_clear() const;
+
   int width_;
   int height_;
   int row_length_;
@@ -75,6 +120,7 @@ class Framebuffer {
   std::uint32_t* color_;
   std::vector<float> depth_;
   std::vector<std::uint32_t> fragment_counts_;
+  mutable PendingClear pending_;
 };
 
 // Packs a colour in [0, 1] to RGBA8. GL's conversion of a colour in [0, 1] to an 8-bit

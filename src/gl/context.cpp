@@ -49,7 +49,7 @@ Context::Context(GLenum format, GLint depth_bits, GLint stencil_bits, GLint accu
 Context::~Context() = default;
 
 void Context::bind(const UserBuffer& buffer) {
-  if (framebuffer_ && !direct_) sync_user_buffer();
+  if (framebuffer_) sync_user_buffer();
   // Depth survives a rebinding of the same size (OSMESA_ROW_LENGTH, OSMESA_Y_UP changes).
   std::vector<float> depth;
   if (framebuffer_ && framebuffer_->width() == buffer.width &&
@@ -111,7 +111,11 @@ void Context::set_y_up(bool y_up) {
 }
 
 void Context::sync_user_buffer() {
-  if (!framebuffer_ || direct_) return;
+  if (!framebuffer_) return;
+  // A deferred clear (Framebuffer::has_pending_clear) reaches the pixels here at the latest,
+  // as llvmpipe's deferred clears and draws reach them at its flushes.
+  framebuffer_->resolve_pending_clear();
+  if (direct_) return;
   for (int y = 0; y < user_.height; ++y) {
     for (int x = 0; x < user_.width; ++x) {
       const glm::u8vec4 c = framebuffer_->rgba(x, y);

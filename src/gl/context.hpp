@@ -99,7 +99,8 @@ class Context {
   void set_y_up(bool y_up);
   bool bound() const { return framebuffer_ != nullptr; }
   Framebuffer& framebuffer() { return *framebuffer_; }
-  // Copies the internal framebuffer into the user's buffer when they differ in layout.
+  // Writes a deferred clear (Framebuffer::has_pending_clear), then copies the internal
+  // framebuffer into the user's buffer when they differ in layout.
   void sync_user_buffer();
 
   // --- errors (errors.cpp): the first error sticks until glGetError (section 2.5) ---

@@ -51,7 +51,8 @@ Framebuffer::Framebuffer(const Framebuffer& other)
       owned_color_(static_cast<std::size_t>(other.width_) * other.height_),
       color_(owned_color_.data()),
       depth_(other.depth_),
-      fragment_counts_(other.fragment_counts_) {
+      fragment_counts_(other.fragment_counts_),
+      pending_(other.pending_) {
   // A copy always owns its pixels, packed: copying an external buffer's view would alias it.
   for (int y = 0; y < height_; ++y) {
     std::copy_n(other.color_ + other.index(0, y), width_, color_ + index(0, y));
@@ -72,7 +73,35 @@ PixelRect clamp_rect(const std::optional<PixelRect>& r, int width, int height) {
   return {x0, y0, std::clamp(r->x1, x0, width), std::clamp(r->y1, y0, height)};
 }
 
+bool covers_buffer(const PixelRect& r, int width, int height) {
+  return r.x0 == 0 && r.y0 == 0 && r.x1 == width && r.y1 == height;
+}
+
 }  // namespace
+
+PendingClear Framebuffer::take_pending_clear() {
+  const PendingClear clear = pending_;
+  pending_ = PendingClear{};
+  return clear;
+}
+
+void Framebuffer::apply_clear(const PendingClear& clear, const PixelRect& rect) const {
+  // The pixels are written through const: a pending clear is part of the picture the
+  // accessors show, written when first looked at (has_pending_clear). The depth values live
+  // in heap memory the vector allocated, never const objects.
+  float* depth = const_cast<float*>(depth_.data());
+  const int columns = std::max(0, rect.x1 - rect.x0);
+  for (int y = rect.y0; y < rect.y1; ++y) {
+    if (clear.color) std::fill_n(color_ + index(rect.x0, y), columns, clear.color_value);
+    if (clear.depth) std::fill_n(depth + depth_index(rect.x0, y), columns, clear.depth_value);
+  }
+}
+
+void Framebuffer::write_pending_clear() const {
+  const PendingClear clear = pending_;
+  pending_ = PendingClear{};
+  apply_clear(clear, {0, 0, width_, height_});
+}
 
 void Framebuffer::clear_color(const glm::vec4& rgba, glm::bvec4 mask,
                               const std::optional<PixelRect>& scissor) {
@@ -82,6 +111,12 @@ void Framebuffer::clear_color(const glm::vec4& rgba, glm::bvec4 mask,
     if (!mask[c]) keep |= 0xFFu << (8 * c);
   }
   const PixelRect r = clamp_rect(scissor, width_, height_);
+  if (keep == 0 && covers_buffer(r, width_, height_)) {
+    pending_.color = true;  // written later, and only once (has_pending_clear)
+    pending_.color_value = value;
+    return;
+  }
+  resolve_pending_clear();
   for (int y = r.y0; y < r.y1; ++y) {
     std::uint32_t* row = color_ + index(0, y);
     if (keep == 0) {
@@ -95,6 +130,12 @@ void Framebuffer::clear_color(const glm::vec4& rgba, glm::bvec4 mask,
 void Framebuffer::clear_depth(float depth, const std::optional<PixelRect>& scissor) {
   const float value = std::clamp(depth, 0.0f, 1.0f);
   const PixelRect r = clamp_rect(scissor, width_, height_);
+  if (covers_buffer(r, width_, height_)) {
+    pending_.depth = true;
+    pending_.depth_value = value;
+    return;
+  }
+  resolve_pending_clear();
   for (int y = r.y0; y < r.y1; ++y) {
     std::fill_n(depth_.data() + depth_index(r.x0, y), std::max(0, r.x1 - r.x0), value);
   }

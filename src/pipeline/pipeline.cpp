@@ -191,6 +191,7 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
     if (stats_out) *stats_out = stats;
     return;
   }
+  target.resolve_pending_clear();  // a deferred clear (Framebuffer), before the first pixel
   for (const assembly::Primitive& p : primitives) {
     switch (p.count) {
       case 3:

@@ -251,12 +251,24 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   // Pass 2: the tiles, each with a context of its own (counters, scratch) writing only its
   // pixels; per-primitive counts go to the owner tile's counters, the rest are dropped.
   std::vector<DrawStats> tile_stats(tiles);
+  // A deferred clear of the target (Framebuffer::has_pending_clear) is written by each tile
+  // as it starts, into the cache the tile's primitives then find it in, when the tiles cover
+  // the target; else now, before any thread reads the target.
+  const PixelRect whole{0, 0, ctx.target.width(), ctx.target.height()};
+  PendingClear clear;
+  if (grid.area.x0 == whole.x0 && grid.area.y0 == whole.y0 && grid.area.x1 == whole.x1 &&
+      grid.area.y1 == whole.y1) {
+    clear = ctx.target.take_pending_clear();
+  } else {
+    ctx.target.resolve_pending_clear();
+  }
   parallel_for_range(tiles, 1, threads, [&](std::size_t first, std::size_t last) {
     DrawStats not_counted;
     for (std::size_t tile = first; tile < last; ++tile) {
       DrawContext t(ctx.state, ctx.target, tile_stats[tile]);
       static_cast<DrawConstants&>(t) = ctx;  // everything the draw decided, then the tile
       t.tile_rect = grid.tile(static_cast<int>(tile));
+      if (clear.any()) ctx.target.apply_clear(clear, t.tile_rect);
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         const std::vector<std::uint32_t>& bin = bins[chunk * tiles + tile];
         for (std::size_t k = 0; k < bin.size(); ++k) {

@@ -157,6 +157,26 @@ TEST(OsMesaApi, UnsupportedRequestsFail) {
   OSMesaDestroyContext(c);
 }
 
+TEST(OsMesaApi, ClearsReachTheUsersBufferAtFinishAndAtRebinding) {
+  // softgl defers a clear of the whole buffer (as llvmpipe does) until the next draw or
+  // flush: glFinish, and binding another buffer, must leave it in the user's memory.
+  Scoped c(OSMESA_RGBA);
+  glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
+  EXPECT_EQ(c.pixels[0], 0);
+  EXPECT_EQ(c.pixels[1], 255);
+  EXPECT_EQ(c.pixels[4 * kSize * kSize - 3], 255);
+  glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  std::vector<GLubyte> other(kSize * kSize * 4, 0);
+  ASSERT_TRUE(OSMesaMakeCurrent(c.context, other.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+  EXPECT_EQ(c.pixels[0], 255) << "the first buffer got its clear when it was unbound";
+  EXPECT_EQ(c.pixels[1], 0);
+  EXPECT_EQ(other[0], 0) << "the new buffer starts as the user left it";
+  ASSERT_TRUE(OSMesaMakeCurrent(c.context, c.pixels.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+}
+
 TEST(OsMesaApi, DepthBufferIsReadable) {
   Scoped c(OSMESA_RGBA);
   glClearDepth(0.25);

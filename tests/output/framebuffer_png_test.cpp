@@ -93,6 +93,7 @@ TEST(Framebuffer, RendersIntoExternalMemoryWithARowLength) {
   std::vector<std::uint32_t> memory(5 * 3, 0xDEADBEEFu);  // 3 rows of 5, the picture 4 wide
   Framebuffer fb(4, 3, memory.data(), 5);
   fb.clear_color({0, 0, 1, 1});
+  fb.resolve_pending_clear();  // a whole clear waits until looked at (see below)
   EXPECT_EQ(memory[1 * 5 + 3], pack_rgba8({0, 0, 1, 1}));
   EXPECT_EQ(memory[1 * 5 + 4], 0xDEADBEEFu);  // beyond the width: untouched
   fb.color_data()[fb.index(2, 2)] = 7u;
@@ -118,6 +119,42 @@ TEST(Framebuffer, ClearsHonourTheScissorRectangle) {
   EXPECT_EQ(fb.depth(1, 2), 0.5f);
   EXPECT_EQ(fb.depth(2, 2), 1.0f);
   EXPECT_EQ(fb.depth(0, 1), 1.0f);
+}
+
+TEST(Framebuffer, WholeClearsWaitUntilThePixelsAreLookedAt) {
+  std::vector<std::uint32_t> memory(5 * 3, 7u);
+  Framebuffer fb(4, 3, memory.data(), 5);
+  fb.clear_color({1, 0, 0, 1});
+  fb.clear_depth(0.25f);
+  EXPECT_TRUE(fb.has_pending_clear());
+  EXPECT_EQ(memory[0], 7u) << "a whole clear is recorded, not written";
+  EXPECT_EQ(fb.rgba(3, 2), glm::u8vec4(255, 0, 0, 255));
+  EXPECT_FALSE(fb.has_pending_clear());
+  EXPECT_EQ(memory[5 * 2 + 3], pack_rgba8({1, 0, 0, 1}));
+  EXPECT_EQ(memory[4], 7u) << "past the width of a row: not the framebuffer's";
+  EXPECT_EQ(fb.depth(0, 0), 0.25f);
+
+  // A clear of part of the buffer (a colour mask, a scissor) writes the pending one first.
+  fb.clear_color({0, 0, 1, 1});
+  fb.clear_color({0, 1, 0, 1}, glm::bvec4(false, true, false, false));
+  EXPECT_EQ(fb.rgba(0, 0), glm::u8vec4(0, 255, 255, 255));
+  fb.clear_depth(1.0f);
+  fb.clear_depth(0.5f, PixelRect{0, 0, 1, 1});
+  EXPECT_EQ(fb.depth(0, 0), 0.5f);
+  EXPECT_EQ(fb.depth(1, 0), 1.0f);
+
+  // A copy keeps the pending clear; take + apply writes it where the caller says.
+  fb.clear_color({1, 1, 1, 1});
+  const Framebuffer copy = fb;
+  EXPECT_EQ(copy.rgba(2, 1), glm::u8vec4(255, 255, 255, 255));
+  const PendingClear clear = fb.take_pending_clear();
+  EXPECT_TRUE(clear.color);
+  EXPECT_FALSE(clear.depth) << "depth was written by the scissored clear";
+  EXPECT_FALSE(fb.has_pending_clear());
+  fb.apply_clear(clear, PixelRect{1, 1, 3, 2});
+  EXPECT_EQ(fb.rgba(1, 1), glm::u8vec4(255, 255, 255, 255));
+  EXPECT_EQ(fb.rgba(3, 1), glm::u8vec4(0, 255, 255, 255));
+  EXPECT_EQ(fb.rgba(1, 0), glm::u8vec4(0, 255, 255, 255));
 }
 
 }  // namespace

@@ -105,7 +105,10 @@ struct Result {
   DrawStats stats;
 };
 
-Result render(const Scene& scene, int threads, int width, int height) {
+// `clear_colour_between`: a clear of the colour alone between the two draws, which the
+// target defers (Framebuffer::has_pending_clear) and a tiled draw writes tile by tile.
+Result render(const Scene& scene, int threads, int width, int height,
+              bool clear_colour_between = false) {
   Result r{Framebuffer(width, height), {}};
   r.fb.clear_color({0.1f, 0.2f, 0.3f, 1.0f});
   r.fb.clear_depth(1.0f);
@@ -122,6 +125,10 @@ Result render(const Scene& scene, int threads, int width, int height) {
   call.vertices.vertex_count = v.positions.size();
   // Twice, so that the second draw blends and depth-tests against the first.
   for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1 && clear_colour_between) {
+      r.fb.clear_color({0.7f, 0.1f, 0.4f, 0.5f});
+      EXPECT_TRUE(r.fb.has_pending_clear());
+    }
     DrawStats s;
     draw(call, r.fb, &s, DrawExecution{threads});
     r.stats += s;
@@ -157,6 +164,24 @@ TEST(Threads, EveryThreadCountDrawsTheSameBytesAndCounts) {
     for (const int threads : {2, 3, 8}) {
       SCOPED_TRACE(threads);
       expect_same(serial, render(scene, threads, kWidth, kHeight));
+    }
+  }
+}
+
+TEST(Threads, ClearsDeferredBetweenDrawsAreTheSameOnEveryThreadCount) {
+  // One thread writes the deferred clear before drawing; more threads write it tile by tile,
+  // keeping the first draw's depth, and clear the pixels no primitive touches too.
+  constexpr int kWidth = 300, kHeight = 200;
+  for (std::uint32_t seed = 0; seed < 32; ++seed) {
+    SCOPED_TRACE(seed);
+    const Scene scene = random_scene(seed, kWidth, kHeight);
+    const Result serial = render(scene, 1, kWidth, kHeight, true);
+    EXPECT_FALSE(serial.fb.has_pending_clear());
+    for (const int threads : {2, 8}) {
+      SCOPED_TRACE(threads);
+      const Result tiled = render(scene, threads, kWidth, kHeight, true);
+      EXPECT_FALSE(tiled.fb.has_pending_clear()) << "written by the tiles, not on reading";
+      expect_same(serial, tiled);
     }
   }
 }
