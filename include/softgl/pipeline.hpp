@@ -13,6 +13,10 @@ struct DrawExecution {
   // primitive stages on up to n threads (oneTBB); the picture and DrawStats are identical
   // byte for byte for every n. The textbook scanline rasterizer always runs on one thread.
   int threads = 1;
+  // false: the primitives in one loop over the whole target on the calling thread, whatever
+  // `threads` says: the reference the tiled draws are tested against (the same bytes and
+  // counts). The textbook scanline rasterizer always draws so.
+  bool tiles = true;
 };
 
 // The machine's hardware threads (at least 1, at most 256): the default thread count of the

@@ -89,8 +89,8 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
           const DrawExecution& execution) {
   validate(call, target);
   const DrawState& state = *call.state;
-  const int threads =
-      state.raster == RasterMethod::Scanline ? 1 : std::clamp(execution.threads, 1, 256);
+  const bool tiles = execution.tiles && state.raster != RasterMethod::Scanline;
+  const int threads = tiles ? std::clamp(execution.threads, 1, 256) : 1;
   const VertexStream& stream = call.vertices;
   DrawStats stats;
 
@@ -182,11 +182,13 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
                                              : assembly::QuadSplit::AlongV0V2;
   assembly::assemble_primitives(call.primitive, elements, stream.indices, primitives, quad_split);
   stats.primitives_assembled = primitives.size();
-  // More than one thread: the primitives binned to tiles (tiled_draw.hpp). (Bin entries hold
-  // 31-bit primitive numbers: larger draws take the serial loop.) One thread draws them in
-  // order over the whole target: measured faster than one thread's tiles for large triangles
-  // (a 1920x1080 frame of layered triangles: 39 against 55 ms) and no slower for small ones.
-  if (threads > 1 && primitives.size() < (std::size_t{1} << 31)) {
+  // The primitives binned to tiles (tiled_draw.hpp), on one thread too: each triangle set up
+  // once while binning, each tile's pixels in the cache while its primitives draw, the
+  // deferred clear written tile by tile. Measured against the serial loop on one thread
+  // (frame_bench 1920x1080 Gouraud, min of 4 interleaved runs): sphere_1m 121.8 -> 83.6 ms,
+  // tiny_1m 215.6 -> 205.1, layers 97.8 -> 91.7, bunny and sphere_6k equal. (Bin entries hold
+  // 31-bit primitive numbers: larger draws take the serial loop.)
+  if (tiles && primitives.size() < (std::size_t{1} << 31)) {
     pipeline::draw_primitives_tiled(ctx, vertices, codes, primitives, threads);
     if (stats_out) *stats_out = stats;
     return;

@@ -1,11 +1,13 @@
-// The threaded draw (DrawExecution::threads > 1: vertex processing in parallel, primitives
-// binned to screen tiles drawn in parallel) gives the same colour and depth bytes and the same
-// DrawStats as the serial loop, for every thread count, over random scenes that exercise each
+// The tiled draw (primitives binned to screen tiles; with DrawExecution::threads > 1 vertex
+// processing and the tiles in parallel) gives the same colour and depth bytes and the same
+// DrawStats as the serial loop (DrawExecution::tiles false), for every thread count including
+// one, over random scenes that exercise each
 // stage: clipping (near plane, guard band, user planes), culling, every primitive type, wide
 // lines, large points, polygon modes, blending, depth, scissor, fog, textures,
 // flat/Gouraud/Phong. `make test-tsan` runs these under ThreadSanitizer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -107,6 +109,7 @@ struct Result {
 
 // `clear_colour_between`: a clear of the colour alone between the two draws, which the
 // target defers (Framebuffer::has_pending_clear) and a tiled draw writes tile by tile.
+// `threads` 0: the serial loop (DrawExecution::tiles false), the reference.
 Result render(const Scene& scene, int threads, int width, int height,
               bool clear_colour_between = false) {
   Result r{Framebuffer(width, height), {}};
@@ -130,7 +133,7 @@ Result render(const Scene& scene, int threads, int width, int height,
       EXPECT_TRUE(r.fb.has_pending_clear());
     }
     DrawStats s;
-    draw(call, r.fb, &s, DrawExecution{threads});
+    draw(call, r.fb, &s, DrawExecution{std::max(threads, 1), threads > 0});
     r.stats += s;
   }
   return r;
@@ -159,9 +162,9 @@ TEST(Threads, EveryThreadCountDrawsTheSameBytesAndCounts) {
   for (std::uint32_t seed = 0; seed < 96; ++seed) {
     SCOPED_TRACE(seed);
     const Scene scene = random_scene(seed, kWidth, kHeight);
-    const Result serial = render(scene, 1, kWidth, kHeight);
+    const Result serial = render(scene, 0, kWidth, kHeight);
     ASSERT_GT(serial.stats.fragments_generated, 0u) << "the scene draws nothing";
-    for (const int threads : {2, 3, 8}) {
+    for (const int threads : {1, 2, 3, 8}) {
       SCOPED_TRACE(threads);
       expect_same(serial, render(scene, threads, kWidth, kHeight));
     }
@@ -169,15 +172,15 @@ TEST(Threads, EveryThreadCountDrawsTheSameBytesAndCounts) {
 }
 
 TEST(Threads, ClearsDeferredBetweenDrawsAreTheSameOnEveryThreadCount) {
-  // One thread writes the deferred clear before drawing; more threads write it tile by tile,
+  // The serial loop writes the deferred clear before drawing; tiles write it tile by tile,
   // keeping the first draw's depth, and clear the pixels no primitive touches too.
   constexpr int kWidth = 300, kHeight = 200;
   for (std::uint32_t seed = 0; seed < 32; ++seed) {
     SCOPED_TRACE(seed);
     const Scene scene = random_scene(seed, kWidth, kHeight);
-    const Result serial = render(scene, 1, kWidth, kHeight, true);
+    const Result serial = render(scene, 0, kWidth, kHeight, true);
     EXPECT_FALSE(serial.fb.has_pending_clear());
-    for (const int threads : {2, 8}) {
+    for (const int threads : {1, 2, 8}) {
       SCOPED_TRACE(threads);
       const Result tiled = render(scene, threads, kWidth, kHeight, true);
       EXPECT_FALSE(tiled.fb.has_pending_clear()) << "written by the tiles, not on reading";
@@ -203,7 +206,7 @@ TEST(Threads, LargeIndexedMeshIsTheSameOnFourThreads) {
       scene.vertices.normals.emplace_back(0.0f, 0.0f, 1.0f);
     }
   }
-  expect_same(render(scene, 1, kWidth, kHeight), render(scene, 4, kWidth, kHeight));
+  expect_same(render(scene, 0, kWidth, kHeight), render(scene, 4, kWidth, kHeight));
 }
 
 }  // namespace
