@@ -29,7 +29,10 @@ namespace softgl::pipeline {
 
 namespace {
 
-constexpr std::size_t kChunkPrimitives = 16384;
+// 4096, not 16384: the bunny's 69,666 primitives made 5 chunks, 3 for one thread and 1.25
+// for the other, and sphere_6k's 6,240 one chunk, so one thread binned them all (sphere_6k,
+// 2 threads, min frame of 4 interleaved runs: 6.08 ms with 16384, 5.69 with 4096).
+constexpr std::size_t kChunkPrimitives = 4096;
 // A bin entry with this bit names a prepared triangle of the chunk's records, else a
 // primitive (draws hold fewer than 2^31 primitives: Framebuffer and GL limits).
 constexpr std::uint32_t kRecordBit = 0x80000000u;

@@ -190,7 +190,7 @@ TEST(Threads, ClearsDeferredBetweenDrawsAreTheSameOnEveryThreadCount) {
 }
 
 TEST(Threads, LargeIndexedMeshIsTheSameOnFourThreads) {
-  // More primitives than one binning chunk (16384) and vertices than one vertex batch.
+  // More primitives than several binning chunks (4096) and vertices than one vertex batch.
   constexpr int kWidth = 320, kHeight = 200;
   Scene scene = random_scene(8, kWidth, kHeight);
   scene.type = PrimitiveType::Triangles;
