@@ -10,8 +10,19 @@ namespace softgl::cull {
 
 // Twice the signed window-space area, sum of x_i * y_{i+1} - x_{i+1} * y_i over the polygon's
 // edges (GL 2.1 equation 2.6, times two): positive for counter-clockwise vertices in GL's
-// y-up window.
-double twice_signed_area(std::span<const glm::vec2> polygon);
+// y-up window. Inline: every triangle of a draw is faced by it, most of them culled.
+inline double twice_signed_area(std::span<const glm::vec2> polygon) {
+  // Computed in double: the products of window coordinates of large viewports lose the sign
+  // of thin triangles in float.
+  double sum = 0.0;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec2 p(polygon[i]);
+    const glm::dvec2 q(polygon[i + 1 < n ? i + 1 : 0]);  // no division per edge
+    sum += p.x * q.y - q.x * p.y;
+  }
+  return sum;
+}
 double twice_signed_area(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c);
 
 // glFrontFace: CCW (the default) makes positive-area polygons front facing.

@@ -56,8 +56,11 @@ struct DrawContext : DrawConstants {
   // that counts the primitive (pipeline.cpp), so that every count is made once.
   DrawStats& stats;
   DrawStats* primitive_stats;
-  std::vector<Span> spans;          // scratch: one triangle's runs, reused by every triangle
-  std::vector<ClipVertex> clipped;  // scratch for the clipper
+  std::vector<Span> spans;  // scratch: one triangle's runs, reused by every triangle
+  // scratch: a prepared triangle's setup, reused (set up or filled whole per triangle rather
+  // than zeroed first: a 100-byte zeroing per triangle was ~2% of a bunny frame)
+  raster::TriangleSetup setup;
+  std::vector<ClipVertex> clipped;              // scratch for the clipper
   std::array<WindowVertex, 16> clipped_window;  // scratch: a clipped polygon's window vertices
   textbook::ScanlineFiller scanline_filler;     // the ET and AET, reused by every triangle
 };

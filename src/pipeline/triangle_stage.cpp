@@ -471,7 +471,7 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
     ++ctx.primitive_stats->triangles_culled;
     return Preparation::Finished;
   }
-  raster::TriangleSetup setup;
+  raster::TriangleSetup& setup = ctx.setup;
   if (!raster::setup_triangle(*corners[0], *corners[1], *corners[2], ctx.clip_rect, setup)) {
     return Preparation::Finished;
   }
@@ -479,7 +479,8 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
     ++ctx.primitive_stats->triangles_rasterized;
     return Preparation::Finished;
   }
-  out.span = SpanTriangle{};
+  // The record is not reset first: span_shading_of and span_geometry_of write every field
+  // the triangle's shading reads (the others keep an earlier triangle's values, unread).
   const Varyings& provoking = vertices[primitive.provoking].varyings;
   span_shading_of(ctx, setup, front_facing, shade::facing_color(provoking, front_facing), out.span);
   span_geometry_of(ctx, setup, out.span);
@@ -490,7 +491,7 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
 }
 
 void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle) {
-  raster::TriangleSetup setup;  // what the coverage walk reads of it: edges and bounds
+  raster::TriangleSetup& setup = ctx.setup;  // what the coverage walk reads: edges, bounds
   for (int i = 0; i < 3; ++i) setup.edge[i] = triangle.edge[i];
   setup.bounds = triangle.bounds;
   shade_covered_spans(ctx, setup, triangle.span, triangle.small);
