@@ -6,49 +6,81 @@ namespace softgl::assembly {
 
 namespace {
 
+// Writes primitives one after another into `out`, mapping elements to vertex ids.
 struct Emitter {
   std::span<const std::uint32_t> indices;
-  std::vector<Primitive>& out;
+  Primitive* out;
 
   std::uint32_t id(std::size_t element) const {
     return indices.empty() ? static_cast<std::uint32_t>(element) : indices[element];
   }
-  void point(std::size_t a) { out.push_back({{id(a), 0, 0}, id(a), 1}); }
+  void point(std::size_t a) { *out++ = {{id(a), 0, 0}, id(a), 1}; }
   void line(std::size_t a, std::size_t b, std::size_t provoking) {
-    out.push_back({{id(a), id(b), 0}, id(provoking), 2});
+    *out++ = {{id(a), id(b), 0}, id(provoking), 2};
   }
   void triangle(std::size_t a, std::size_t b, std::size_t c, std::size_t provoking,
                 std::uint8_t boundary_edges = 0b111) {
-    out.push_back({{id(a), id(b), id(c)}, id(provoking), 3, boundary_edges});
+    *out++ = {{id(a), id(b), id(c)}, id(provoking), 3, boundary_edges};
   }
 };
 
 }  // namespace
 
-void assemble_primitives(PrimitiveType type, std::size_t n, std::span<const std::uint32_t> indices,
-                         std::vector<Primitive>& out, QuadSplit quad_split) {
+std::size_t primitive_count(PrimitiveType type, std::size_t n) {
+  switch (type) {
+    case PrimitiveType::Points:
+      return n;
+    case PrimitiveType::Lines:
+      return n / 2;
+    case PrimitiveType::LineStrip:
+      return n < 2 ? 0 : n - 1;
+    case PrimitiveType::LineLoop:  // the strip's segments and the closing one
+      return n < 2 ? 0 : n;
+    case PrimitiveType::Triangles:
+      return n / 3;
+    case PrimitiveType::TriangleStrip:
+    case PrimitiveType::TriangleFan:
+    case PrimitiveType::Polygon:
+      return n < 3 ? 0 : n - 2;
+    case PrimitiveType::Quads:  // two triangles a quad
+      return 2 * (n / 4);
+    case PrimitiveType::QuadStrip:
+      return n < 4 ? 0 : 2 * ((n - 2) / 2);
+  }
+  return 0;
+}
+
+void assemble_primitive_range(PrimitiveType type, std::size_t n,
+                              std::span<const std::uint32_t> indices, std::size_t first,
+                              std::size_t last, Primitive* out, QuadSplit quad_split) {
   Emitter emit{indices, out};
   switch (type) {
     case PrimitiveType::Points:
-      for (std::size_t i = 0; i < n; ++i) emit.point(i);
+      for (std::size_t i = first; i < last; ++i) emit.point(i);
       break;
     case PrimitiveType::Lines:  // segment i: vertices 2i, 2i+1; provoking 2i+1
-      for (std::size_t i = 0; i + 1 < n; i += 2) emit.line(i, i + 1, i + 1);
+      for (std::size_t i = first; i < last; ++i) emit.line(2 * i, 2 * i + 1, 2 * i + 1);
       break;
     case PrimitiveType::LineStrip:  // segment i: vertices i, i+1; provoking i+1
     case PrimitiveType::LineLoop:
-      if (n < 2) break;
-      for (std::size_t i = 0; i + 1 < n; ++i) emit.line(i, i + 1, i + 1);
-      // The closing segment of a loop runs from the last vertex to the first, which provokes.
-      if (type == PrimitiveType::LineLoop) emit.line(n - 1, 0, 0);
+      for (std::size_t i = first; i < last; ++i) {
+        // The closing segment of a loop runs from the last vertex to the first, which provokes.
+        if (i + 1 == n) {
+          emit.line(n - 1, 0, 0);
+        } else {
+          emit.line(i, i + 1, i + 1);
+        }
+      }
       break;
     case PrimitiveType::Triangles:  // triangle i: 3i, 3i+1, 3i+2; provoking 3i+2
-      for (std::size_t i = 0; i + 2 < n; i += 3) emit.triangle(i, i + 1, i + 2, i + 2);
+      for (std::size_t i = first; i < last; ++i) {
+        emit.triangle(3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2);
+      }
       break;
     case PrimitiveType::TriangleStrip:
       // Triangle i is (i, i+1, i+2) for even i and (i+1, i, i+2) for odd i, so that every
       // triangle has the winding of the first; the provoking vertex is i+2 either way.
-      for (std::size_t i = 0; i + 2 < n; ++i) {
+      for (std::size_t i = first; i < last; ++i) {
         if (i % 2 == 0) {
           emit.triangle(i, i + 1, i + 2, i + 2);
         } else {
@@ -57,34 +89,42 @@ void assemble_primitives(PrimitiveType type, std::size_t n, std::span<const std:
       }
       break;
     case PrimitiveType::TriangleFan:  // triangle i: 0, i+1, i+2; provoking i+2
-      for (std::size_t i = 0; i + 2 < n; ++i) emit.triangle(0, i + 1, i + 2, i + 2);
+      for (std::size_t i = first; i < last; ++i) emit.triangle(0, i + 1, i + 2, i + 2);
       break;
     case PrimitiveType::Quads:
-      // Quad i is 4i..4i+3, provoking 4i+3, split along the diagonal `quad_split` names.
-      for (std::size_t i = 0; i + 3 < n; i += 4) {
+      // Quad q is 4q..4q+3, provoking 4q+3, split along the diagonal `quad_split` names into
+      // primitives 2q and 2q+1.
+      for (std::size_t p = first; p < last; ++p) {
+        const std::size_t i = 4 * (p / 2);
+        const bool second = p % 2 == 1;
         if (quad_split == QuadSplit::AlongV0V2) {
-          emit.triangle(i, i + 1, i + 2, i + 3, 0b011);  // v2 -> v0 is the diagonal
-          emit.triangle(i, i + 2, i + 3, i + 3, 0b110);  // v0 -> v2 is the diagonal
+          if (!second) emit.triangle(i, i + 1, i + 2, i + 3, 0b011);  // v2 -> v0: the diagonal
+          if (second) emit.triangle(i, i + 2, i + 3, i + 3, 0b110);   // v0 -> v2: the diagonal
         } else {
-          emit.triangle(i, i + 1, i + 3, i + 3, 0b101);      // v1 -> v3 is the diagonal
-          emit.triangle(i + 1, i + 2, i + 3, i + 3, 0b011);  // v3 -> v1 is the diagonal
+          if (!second) emit.triangle(i, i + 1, i + 3, i + 3, 0b101);     // v1 -> v3
+          if (second) emit.triangle(i + 1, i + 2, i + 3, i + 3, 0b011);  // v3 -> v1
         }
       }
       break;
     case PrimitiveType::QuadStrip:
       // Quad i has the corners 2i, 2i+1, 2i+3, 2i+2 in boundary order and is provoked by 2i+3.
-      for (std::size_t i = 0; 2 * i + 3 < n; ++i) {
+      for (std::size_t p = first; p < last; ++p) {
+        const std::size_t i = p / 2;
         const std::size_t v0 = 2 * i, v1 = 2 * i + 1, v2 = 2 * i + 3, v3 = 2 * i + 2;
         // The quad's boundary runs v0 v1 v2 v3; v0 -> v2 is the diagonal. Of the strip's
         // quads only the outline counts: the shared edges 2i+2 - 2i+3 are boundary edges too
         // (each quad of a strip is a polygon of its own in GL).
-        emit.triangle(v0, v1, v2, v2, 0b011);
-        emit.triangle(v0, v2, v3, v2, 0b110);
+        if (p % 2 == 0) {
+          emit.triangle(v0, v1, v2, v2, 0b011);
+        } else {
+          emit.triangle(v0, v2, v3, v2, 0b110);
+        }
       }
       break;
     case PrimitiveType::Polygon:
       // A fan around vertex 0, which is the polygon's provoking vertex (the exception).
-      for (std::size_t i = 1; i + 1 < n; ++i) {
+      for (std::size_t p = first; p < last; ++p) {
+        const std::size_t i = p + 1;
         // Boundary edges of the fan triangle (0, i, i+1): i -> i+1 always; 0 -> i only for the
         // first triangle, i+1 -> 0 only for the last.
         const std::uint8_t edges =
@@ -93,6 +133,13 @@ void assemble_primitives(PrimitiveType type, std::size_t n, std::span<const std:
       }
       break;
   }
+}
+
+void assemble_primitives(PrimitiveType type, std::size_t n, std::span<const std::uint32_t> indices,
+                         std::vector<Primitive>& out, QuadSplit quad_split) {
+  const std::size_t first = out.size(), count = primitive_count(type, n);
+  out.resize(first + count);
+  assemble_primitive_range(type, n, indices, 0, count, out.data() + first, quad_split);
 }
 
 }  // namespace softgl::assembly

@@ -4,6 +4,7 @@
 #include "softgl/pipeline.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -18,8 +19,26 @@ namespace softgl {
 
 namespace {
 
-void validate(const DrawCall& call, const Framebuffer& target) {
-  if (call.state == nullptr) throw Error("draw: no state given");
+// Indices, vertices and primitives per chunk of the serial-looking passes that threads share.
+constexpr std::size_t kIndexChunk = 65536;
+
+// The largest of `indices`, in parallel chunks: a mesh's millions of indices are checked
+// once per draw, without a branch per index.
+std::uint32_t largest_index(std::span<const std::uint32_t> indices, int threads) {
+  std::atomic<std::uint32_t> largest{0};
+  pipeline::parallel_for_range(
+      indices.size(), kIndexChunk, threads, [&](std::size_t b, std::size_t e) {
+        std::uint32_t chunk_largest = 0;
+        for (std::size_t i = b; i < e; ++i) chunk_largest = std::max(chunk_largest, indices[i]);
+        std::uint32_t seen = largest.load(std::memory_order_relaxed);
+        while (chunk_largest > seen &&
+               !largest.compare_exchange_weak(seen, chunk_largest, std::memory_order_relaxed)) {
+        }
+      });
+  return largest.load(std::memory_order_relaxed);
+}
+
+void validate(const DrawCall& call, const Framebuffer& target, int threads) {
   const Viewport& vp = call.state->viewport;
   if (vp.width <= 0 || vp.height <= 0 || vp.width > Framebuffer::kMaxDimension ||
       vp.height > Framebuffer::kMaxDimension || std::abs(vp.x) > raster::kMaxViewportOrigin ||
@@ -34,11 +53,8 @@ void validate(const DrawCall& call, const Framebuffer& target) {
     throw Error("draw: " + std::to_string(s.vertex_count) + " vertices requested but only " +
                 std::to_string(available) + " positions given");
   }
-  // The largest index first (one pass without a branch per index), the offender only if
-  // there is one: a mesh's millions of indices are checked once per draw.
-  std::uint32_t largest = 0;
-  for (const std::uint32_t index : s.indices) largest = std::max(largest, index);
-  if (!s.indices.empty() && largest >= available) {
+  // The largest index first, the offender only if there is one.
+  if (!s.indices.empty() && largest_index(s.indices, threads) >= available) {
     for (const std::uint32_t index : s.indices) {
       if (index >= available) {
         throw Error("draw: index " + std::to_string(index) + " is out of range (" +
@@ -87,10 +103,11 @@ std::uint32_t color_write_mask(glm::bvec4 mask) {
 
 void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
           const DrawExecution& execution) {
-  validate(call, target);
+  if (call.state == nullptr) throw Error("draw: no state given");
   const DrawState& state = *call.state;
   const bool tiles = execution.tiles && state.raster != RasterMethod::Scanline;
   const int threads = tiles ? std::clamp(execution.threads, 1, 256) : 1;
+  validate(call, target, threads);
   const VertexStream& stream = call.vertices;
   DrawStats stats;
 
@@ -157,8 +174,14 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   codes.resize(vertex_total);
   window_vertices.resize(vertex_total);
   const vertex::ScreenOutputs screen{&mapping, codes.data(), window_vertices.data()};
+  // Whether any vertex is outside the view volume or a user plane, from each batch's codes
+  // while they are in the cache.
+  std::atomic<unsigned> outside_bits{0};
   pipeline::parallel_for_range(vertex_total, 4096, threads, [&](std::size_t i0, std::size_t i1) {
     vertex_processor.process(stream, i0, i1, vertices.data(), screen);
+    unsigned bits = 0;
+    for (std::size_t i = i0; i < i1; ++i) bits |= codes[i].view_volume | codes[i].user;
+    if (bits != 0) outside_bits.fetch_or(bits, std::memory_order_relaxed);
   });
   stats.vertices_processed = vertex_total;
   ctx.window_vertices = window_vertices;
@@ -166,21 +189,21 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
     if (stats_out) *stats_out = stats;
     return;  // nothing of the viewport is on the target
   }
-  clip::Outcode any_outside_view_volume = 0;
-  for (const pipeline::VertexCodes& code : codes) {
-    any_outside_view_volume |= code.view_volume | code.user;
-  }
-
   // Primitive assembly, then each primitive through clipping, culling, raster and merging in
   // draw order (the order is what makes the picture deterministic).
-  primitives.clear();
   const std::size_t elements = stream.indices.empty() ? stream.vertex_count : stream.indices.size();
   // Quads split as llvmpipe splits them: along v1-v3 in a draw that needs clipping
   // (assembly.hpp, QuadSplit).
-  const assembly::QuadSplit quad_split = any_outside_view_volume != 0
-                                             ? assembly::QuadSplit::AlongV1V3
-                                             : assembly::QuadSplit::AlongV0V2;
-  assembly::assemble_primitives(call.primitive, elements, stream.indices, primitives, quad_split);
+  const assembly::QuadSplit quad_split =
+      outside_bits.load() != 0 ? assembly::QuadSplit::AlongV1V3 : assembly::QuadSplit::AlongV0V2;
+  // Resized, not cleared: the kept list of a mesh drawn again is written over, in parallel
+  // parts (each primitive follows from its number).
+  primitives.resize(assembly::primitive_count(call.primitive, elements));
+  pipeline::parallel_for_range(
+      primitives.size(), kIndexChunk, threads, [&](std::size_t first, std::size_t last) {
+        assembly::assemble_primitive_range(call.primitive, elements, stream.indices, first, last,
+                                           primitives.data() + first, quad_split);
+      });
   stats.primitives_assembled = primitives.size();
   // The primitives binned to tiles (tiled_draw.hpp), on one thread too: each triangle set up
   // once while binning, each tile's pixels in the cache while its primitives draw, the

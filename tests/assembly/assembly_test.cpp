@@ -77,5 +77,35 @@ TEST(Assembly, IndicesMapElementsToVertices) {
                     {{{7, 3}, 3}, {{3, 9}, 9}, {{9, 4}, 4}, {{4, 7}, 7}}, indices);
 }
 
+TEST(Assembly, AnyRangeOfPrimitivesIsWhatTheWholeDrawMakes) {
+  // Threads assemble parts of a draw (assemble_primitive_range): each part must be exactly
+  // the primitives the whole draw has there, for every mode, size and cut.
+  const std::uint32_t indices[] = {5, 0, 9, 2, 8, 1, 7, 3, 6, 4, 11, 10, 12};
+  for (int t = 0; t <= static_cast<int>(PrimitiveType::Polygon); ++t) {
+    const auto type = static_cast<PrimitiveType>(t);
+    for (std::size_t n = 0; n <= std::size(indices); ++n) {
+      for (const QuadSplit split : {QuadSplit::AlongV0V2, QuadSplit::AlongV1V3}) {
+        std::vector<Primitive> whole;
+        assemble_primitives(type, n, std::span(indices, n), whole, split);
+        ASSERT_EQ(whole.size(), primitive_count(type, n)) << t << " " << n;
+        for (std::size_t cut = 0; cut <= whole.size(); ++cut) {
+          std::vector<Primitive> parts(whole.size());
+          assemble_primitive_range(type, n, std::span(indices, n), 0, cut, parts.data(), split);
+          assemble_primitive_range(type, n, std::span(indices, n), cut, whole.size(),
+                                   parts.data() + cut, split);
+          for (std::size_t i = 0; i < whole.size(); ++i) {
+            SCOPED_TRACE(testing::Message() << "mode " << t << ", " << n << " elements, cut " << cut
+                                            << ", primitive " << i);
+            EXPECT_EQ(parts[i].count, whole[i].count);
+            for (int k = 0; k < 3; ++k) EXPECT_EQ(parts[i].v[k], whole[i].v[k]);
+            EXPECT_EQ(parts[i].provoking, whole[i].provoking);
+            EXPECT_EQ(parts[i].boundary_edges, whole[i].boundary_edges);
+          }
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace softgl::assembly
