@@ -143,21 +143,23 @@ bool view_of(const Context& c, const ClientArray& a, std::size_t first, std::siz
 
 }  // namespace
 
-bool direct_arrays(const Context& c, std::span<const std::size_t> elements,
-                   std::vector<std::uint32_t>& indices, DirectArrays& out,
-                   const ElementRange* known_range) {
+template <class Elements>
+bool direct_arrays(const Context& c, const Elements& elements, std::vector<std::uint32_t>& indices,
+                   DirectArrays& out, const ElementRange* known_range) {
   out = DirectArrays{};
   out.stream.current_normal = c.current_normal;
   out.stream.current_color = c.current_color;
   out.stream.current_texcoord = c.current_texcoord;
-  if (!c.vertex_array.enabled || elements.empty()) {
+  if (!c.vertex_array.enabled || elements.size() == 0) {
     out.draws_nothing = true;  // section 2.8: without positions nothing is drawn
     return true;
   }
-  ElementRange found;
+  ElementRange found{SIZE_MAX, 0};
   if (known_range == nullptr) {
-    const auto [lo, hi] = std::minmax_element(elements.begin(), elements.end());
-    found = {*lo, *hi};
+    for (std::size_t i = 0; i < elements.size(); ++i) {
+      found.smallest = std::min(found.smallest, elements[i]);
+      found.largest = std::max(found.largest, elements[i]);
+    }
   }
   const ElementRange& bounds = known_range != nullptr ? *known_range : found;
   const std::size_t* lo = &bounds.smallest;
@@ -190,6 +192,15 @@ bool direct_arrays(const Context& c, std::span<const std::size_t> elements,
   }
   return true;
 }
+
+template bool direct_arrays(const Context&, const std::span<const std::size_t>&,
+                            std::vector<std::uint32_t>&, DirectArrays&, const ElementRange*);
+template bool direct_arrays(const Context&, const TypedIndices<GLubyte>&,
+                            std::vector<std::uint32_t>&, DirectArrays&, const ElementRange*);
+template bool direct_arrays(const Context&, const TypedIndices<GLushort>&,
+                            std::vector<std::uint32_t>&, DirectArrays&, const ElementRange*);
+template bool direct_arrays(const Context&, const TypedIndices<GLuint>&,
+                            std::vector<std::uint32_t>&, DirectArrays&, const ElementRange*);
 
 bool set_interleaved_arrays(Context& c, GLenum format, GLsizei stride, const void* pointer) {
   // Table 2.5: texcoord size, colour size and type, whether a normal, vertex size, and the

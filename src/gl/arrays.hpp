@@ -1,4 +1,5 @@
 #pragma once
+#include <cstring>
 // Vertex arrays (GL 2.1 section 2.8): the enabled client arrays read at the given element
 // indices and converted to the float vertices of a VertexBatch. Disabled arrays take the
 // current normal, colour and texture coordinates.
@@ -47,9 +48,25 @@ struct DirectArrays {
 struct ElementRange {
   std::size_t smallest = 0, largest = 0;
 };
-bool direct_arrays(const Context& c, std::span<const std::size_t> elements,
-                   std::vector<std::uint32_t>& indices, DirectArrays& out,
-                   const ElementRange* range = nullptr);
+// The program's own element indices of type Index (glDrawElements' GL_UNSIGNED_BYTE, _SHORT,
+// _INT), read as the unsigned integers they are whatever their alignment: a mesh's millions
+// of indices go to direct_arrays without a widened copy.
+template <class Index>
+struct TypedIndices {
+  const unsigned char* bytes = nullptr;
+  std::size_t count = 0;
+  std::size_t size() const { return count; }
+  std::size_t operator[](std::size_t i) const {
+    Index index;
+    std::memcpy(&index, bytes + i * sizeof(Index), sizeof(Index));
+    return index;
+  }
+};
+
+// For `Elements` std::span<const std::size_t> and TypedIndices<GLubyte, GLushort, GLuint>.
+template <class Elements>
+bool direct_arrays(const Context& c, const Elements& elements, std::vector<std::uint32_t>& indices,
+                   DirectArrays& out, const ElementRange* range = nullptr);
 
 // Sets the arrays glInterleavedArrays(format) describes (table 2.5); false for an unknown format.
 bool set_interleaved_arrays(Context& c, GLenum format, GLsizei stride, const void* pointer);

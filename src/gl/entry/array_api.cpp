@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <numeric>
 
@@ -70,15 +71,29 @@ bool reads_mapped_buffer(const Context& c) {
   return mapped(c.element_array_buffer);
 }
 
-// Reads `indices` from the arrays now and draws them when the command executes.
-void draw_elements_now(Context& c, GLenum error, GLenum mode, std::span<const std::size_t> indices,
+// The elements as a list of size_t, for gather_elements: the list itself, or the program's
+// indices widened into the context's scratch list.
+std::span<const std::size_t> element_list(Context&, std::span<const std::size_t> list) {
+  return list;
+}
+template <class Index>
+std::span<const std::size_t> element_list(Context& c, const TypedIndices<Index>& indices) {
+  std::vector<std::size_t>& list = c.element_scratch;
+  list.resize(indices.size());  // not cleared first: no zero-fill of a same-sized list
+  for (std::size_t i = 0; i < list.size(); ++i) list[i] = indices[i];
+  return list;
+}
+
+// Reads `elements` from the arrays now and draws them when the command executes.
+template <class Elements>
+void draw_elements_now(Context& c, GLenum error, GLenum mode, const Elements& elements,
                        const ElementRange* range = nullptr) {
   if (error == GL_NO_ERROR && reads_mapped_buffer(c)) error = GL_INVALID_OPERATION;
   // Drawn at once (not into a display list) from float arrays: the pipeline reads the arrays
   // themselves (direct_arrays), nothing is copied.
   if (error == GL_NO_ERROR && c.compiling_list == 0 && !c.in_begin_end) {
     DirectArrays direct;
-    if (direct_arrays(c, indices, c.direct_indices, direct, range)) {
+    if (direct_arrays(c, elements, c.direct_indices, direct, range)) {
       call<kCompiled>([&](Context& ctx) {
         if (!direct.draws_nothing) ctx.draw_stream(static_cast<PrimitiveType>(mode), direct.stream);
       });
@@ -91,7 +106,7 @@ void draw_elements_now(Context& c, GLenum error, GLenum mode, std::span<const st
   std::shared_ptr<VertexBatch> recorded;
   if (c.compiling_list != 0) recorded = std::make_shared<VertexBatch>();
   VertexBatch& batch = recorded ? *recorded : c.array_batch;
-  if (error != GL_NO_ERROR || !gather_elements(c, indices, batch)) batch.clear();
+  if (error != GL_NO_ERROR || !gather_elements(c, element_list(c, elements), batch)) batch.clear();
   call<kCompiled>([=](Context& ctx) {
     if (error != GL_NO_ERROR) return ctx.error(error);
     ctx.draw_batch(static_cast<PrimitiveType>(mode), recorded ? *recorded : ctx.array_batch);
@@ -153,7 +168,7 @@ void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   std::vector<std::size_t>& indices = c->element_scratch;
   indices.resize(fits ? static_cast<std::size_t>(count) : 0);
   std::iota(indices.begin(), indices.end(), static_cast<std::size_t>(first < 0 ? 0 : first));
-  draw_elements_now(*c, error, mode, indices);
+  draw_elements_now(*c, error, mode, std::span<const std::size_t>(indices));
 }
 
 namespace {
@@ -168,11 +183,6 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
     error = GL_INVALID_ENUM;
   else if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
     error = GL_INVALID_ENUM;
-  // Resized, not cleared first: a frame drawing the same mesh again writes the list over
-  // without zero-filling it.
-  std::vector<std::size_t>& list = c->element_scratch;
-  bool listed = false;
-  ElementRange range{SIZE_MAX, 0};  // found while the list is made
   if (error == GL_NO_ERROR) {
     // Section 2.9.2: with an element array buffer bound, `indices` is an offset into it.
     const void* base = indices;
@@ -185,27 +195,27 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
     }
     const std::size_t size = static_cast<std::size_t>(component_size(type));
     if (static_cast<std::size_t>(count) * size <= available) {
-      listed = true;
-      // One loop per index type (the element list of a large mesh is millions long): the
-      // indices are read as the unsigned integers they are, whatever their alignment.
-      list.resize(static_cast<std::size_t>(count));
-      const auto widen = [&]<class Index>(Index) {
-        const auto* bytes = static_cast<const unsigned char*>(base);
-        for (std::size_t i = 0; i < list.size(); ++i) {
-          Index index;
-          std::memcpy(&index, bytes + i * sizeof(Index), sizeof(Index));
-          list[i] = index;
-          range.smallest = std::min<std::size_t>(range.smallest, index);
-          range.largest = std::max<std::size_t>(range.largest, index);
+      // One loop per index type (the element list of a large mesh is millions long), over
+      // the program's own indices: their range here, then direct_arrays (or the fallback's
+      // list) reads them again, with no widened copy in between.
+      const auto draw_typed = [&]<class Index>(Index) {
+        const TypedIndices<Index> typed{static_cast<const unsigned char*>(base),
+                                        static_cast<std::size_t>(count)};
+        Index smallest = std::numeric_limits<Index>::max(), largest = 0;  // in the index type:
+        for (std::size_t i = 0; i < typed.size(); ++i) {                  // vector lanes
+          const auto index = static_cast<Index>(typed[i]);
+          smallest = std::min(smallest, index);
+          largest = std::max(largest, index);
         }
+        const ElementRange range{smallest, largest};
+        draw_elements_now(*c, error, mode, typed, typed.size() != 0 ? &range : nullptr);
       };
-      if (type == GL_UNSIGNED_BYTE) widen(GLubyte{});
-      if (type == GL_UNSIGNED_SHORT) widen(GLushort{});
-      if (type == GL_UNSIGNED_INT) widen(GLuint{});
+      if (type == GL_UNSIGNED_BYTE) return draw_typed(GLubyte{});
+      if (type == GL_UNSIGNED_SHORT) return draw_typed(GLushort{});
+      return draw_typed(GLuint{});
     }
   }
-  if (!listed) list.clear();
-  draw_elements_now(*c, error, mode, list, listed && !list.empty() ? &range : nullptr);
+  draw_elements_now(*c, error, mode, std::span<const std::size_t>());
 }
 
 }  // namespace
