@@ -67,11 +67,23 @@ HWY_INLINE FloatMask depth_test_mask(DepthFunc func, FloatVec incoming, FloatVec
   return hn::FirstN(df, hn::Lanes(df));
 }
 
+// NaN -> 0, else v clamped to [0, 1] (pack_rgba8's and depth_passes' clamps). x86's max
+// returns its second operand when either is NaN (MAXPS), so Max(v, 0) is already 0 there:
+// two instructions fewer a vector on every fragment's depth and colour channels.
+HWY_INLINE FloatVec clamp01_nan_to_zero(FloatVec v) {
+  const FloatTag df;
+  const FloatVec clamped = hn::Min(hn::Max(v, hn::Zero(df)), hn::Set(df, 1.0f));
+#if HWY_ARCH_X86 && HWY_TARGET != HWY_SCALAR
+  return clamped;
+#else
+  return hn::IfThenElse(hn::IsNaN(v), hn::Zero(df), clamped);
+#endif
+}
+
 // pack_rgba8 of one channel: NaN -> 0, clamped to [0, 1], v * 255 + 0.5 truncated.
 HWY_INLINE hn::Vec<PixelTag> channel_bits(FloatVec v) {
   const FloatTag df;
-  const FloatVec clamped = hn::Min(hn::Max(v, hn::Zero(df)), hn::Set(df, 1.0f));
-  const FloatVec finite = hn::IfThenElse(hn::IsNaN(v), hn::Zero(df), clamped);
+  const FloatVec finite = clamp01_nan_to_zero(v);
   const FloatVec scaled = hn::Add(hn::Mul(finite, hn::Set(df, 255.0f)), hn::Set(df, 0.5f));
   return hn::BitCast(PixelTag(), hn::ConvertTo(Int32Tag(), scaled));
 }
@@ -166,10 +178,9 @@ HWY_INLINE FloatVec lane_depth(const SpanState& state, const BlockConstants& c,
                                const FloatVec screen[3]) {
   const FloatTag df;
   [[maybe_unused]] const HalfTag dh;  // unused by the one-lane scalar target
-  const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
   FloatVec z = hn::Add(c.z0, hn::Mul(screen[1], c.dz1));
   z = hn::Add(hn::Add(z, hn::Mul(screen[2], c.dz2)), c.depth_offset);
-  const FloatVec clamped = hn::IfThenElse(hn::IsNaN(z), zero, hn::Min(hn::Max(z, zero), one));
+  const FloatVec clamped = clamp01_nan_to_zero(z);
 #if HWY_TARGET == HWY_SCALAR
   return quantise_depth(df, clamped, state);
 #else

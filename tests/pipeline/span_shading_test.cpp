@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "draw_helpers.hpp"
@@ -114,6 +115,32 @@ TEST(SpanShading, MatchesThePerFragmentPath) {
     } else {
       EXPECT_EQ(largest, 0) << (shading == ShadingModel::Flat ? "flat" : "Gouraud");
     }
+  }
+}
+
+TEST(SpanShading, ColoursOutsideTheUnitRangeAndNaNPackAsThePerFragmentPath) {
+  // Unlit vertex colours of NaN, infinities and values beyond [0, 1]: the loop's clamp
+  // (without a NaN test on x86, where MAXPS maps NaN to 0) must pack what pack_rgba8 packs.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const float values[] = {nan, inf, -inf, -0.5f, 1.5f, 0.3f, -0.0f, 1.0f};
+  for (const ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud}) {
+    Scene scene = random_lit_scene(11, shading);
+    scene.state.lighting = false;
+    std::mt19937 rng(3);
+    for (glm::vec4& color : scene.vertices.colors) {
+      for (int c = 0; c < 4; ++c) color[c] = values[rng() % std::size(values)];
+    }
+    DrawState per_fragment = scene.state;
+    per_fragment.alpha_test = true;
+    per_fragment.alpha_func = DepthFunc::Always;
+    DrawStats fast_stats, slow_stats;
+    const Framebuffer fast = draw_scene(scene.state, scene.vertices, fast_stats);
+    const Framebuffer slow = draw_scene(per_fragment, scene.vertices, slow_stats);
+    ASSERT_GT(fast_stats.fragments_generated, 1000u);
+    const std::size_t n = std::size_t(fast.width()) * std::size_t(fast.height());
+    EXPECT_EQ(std::memcmp(fast.color_data(), slow.color_data(), n * 4), 0)
+        << (shading == ShadingModel::Flat ? "flat" : "Gouraud");
   }
 }
 
