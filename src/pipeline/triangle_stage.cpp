@@ -481,8 +481,16 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
   }
   // The record is not reset first: span_shading_of and span_geometry_of write every field
   // the triangle's shading reads (the others keep an earlier triangle's values, unread).
-  const Varyings& provoking = vertices[primitive.provoking].varyings;
-  span_shading_of(ctx, setup, front_facing, shade::facing_color(provoking, front_facing), out.span);
+  // Flat shading's colour, the provoking vertex's: from the copy in its window vertex when it
+  // is a front-facing corner of the triangle (loaded for the setup already; a triangle of a
+  // GL_TRIANGLES draw is provoked by its last corner), else from its varyings, a cache miss
+  // away in the draw's processed vertices. Only flat triangles read it (span_colors_of).
+  const std::uint32_t p = primitive.provoking;
+  const bool corner_provokes = p == ids[0] || p == ids[1] || p == ids[2];
+  const glm::vec4& flat_color = front_facing && corner_provokes
+                                    ? ctx.window_vertices[p].front_color
+                                    : shade::facing_color(vertices[p].varyings, front_facing);
+  span_shading_of(ctx, setup, front_facing, flat_color, out.span);
   span_geometry_of(ctx, setup, out.span);
   for (int i = 0; i < 3; ++i) out.edge[i] = setup.edge[i];
   out.bounds = setup.bounds;
