@@ -63,18 +63,23 @@ double median(std::vector<double> v) {
   return v.empty() ? NAN : v[v.size() / 2];
 }
 
-// Runs one frame_bench and returns its median frame time in ms (NaN on failure).
-double run(const std::string& environment, const fs::path& program, const fs::path& mesh,
-           const std::string& mode, int width, int height, int frames, const fs::path& picture) {
+// One frame_bench run: its median and fastest frame, in ms (NaN on failure).
+struct FrameTimes {
+  double median = NAN, fastest = NAN;
+};
+
+FrameTimes run(const std::string& environment, const fs::path& program, const fs::path& mesh,
+               const std::string& mode, int width, int height, int frames,
+               const fs::path& picture) {
   std::ostringstream command;
   command << environment << ' ' << program << ' ' << mesh << ' ' << mode << ' ' << width << ' '
           << height << ' ' << frames << ' ' << picture;
   FILE* pipe = popen(command.str().c_str(), "r");
-  if (pipe == nullptr) return NAN;
-  double ms = NAN;
-  if (std::fscanf(pipe, "%lf", &ms) != 1) ms = NAN;
-  if (pclose(pipe) != 0) return NAN;
-  return ms;
+  if (pipe == nullptr) return {};
+  FrameTimes t;
+  if (std::fscanf(pipe, "%lf %lf", &t.median, &t.fastest) != 2) t = {};
+  if (pclose(pipe) != 0) return {};
+  return t;
 }
 
 }  // namespace
@@ -112,9 +117,12 @@ int main(int argc, char** argv) {
       "268435456";
   const std::string softgl_env = "SOFTGL_THREADS=" + std::to_string(threads);
 
+  // Medians of the rounds' medians, and the fastest frame of all rounds (the frame the
+  // machine's other load disturbed least), each with its ratio.
   std::printf(
-      "| scene | shading | llvmpipe ms | softgl ms | softgl speed-up | pixels within 2/255 |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+      "| scene | shading | llvmpipe ms | softgl ms | softgl speed-up | llvmpipe fastest | "
+      "softgl fastest | speed-up (fastest) | pixels within 2/255 |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   int failures = 0;
   for (const Scene& scene : kScenes) {
     if (!scenes.empty() && std::find(scenes.begin(), scenes.end(), scene.name) == scenes.end())
@@ -129,13 +137,18 @@ int main(int argc, char** argv) {
     }
     for (const std::string& mode : modes) {
       std::vector<double> mesa_ms, softgl_ms;
+      double mesa_fastest = INFINITY, softgl_fastest = INFINITY;
       const fs::path mesa_pic = out / (scene.name + "." + mode + ".mesa.img");
       const fs::path soft_pic = out / (scene.name + "." + mode + ".softgl.img");
       for (int r = 0; r < rounds; ++r) {
-        mesa_ms.push_back(run(mesa_env, bin / "mesa" / "frame_bench", mesh, mode, width, height,
-                              frames, mesa_pic));
-        softgl_ms.push_back(run(softgl_env, bin / "softgl" / "frame_bench", mesh, mode, width,
-                                height, frames, soft_pic));
+        const FrameTimes mesa = run(mesa_env, bin / "mesa" / "frame_bench", mesh, mode, width,
+                                    height, frames, mesa_pic);
+        const FrameTimes soft = run(softgl_env, bin / "softgl" / "frame_bench", mesh, mode, width,
+                                    height, frames, soft_pic);
+        mesa_ms.push_back(mesa.median);
+        softgl_ms.push_back(soft.median);
+        mesa_fastest = std::fmin(mesa_fastest, mesa.fastest);  // fmin: NaN only if all are
+        softgl_fastest = std::fmin(softgl_fastest, soft.fastest);
       }
       const double m = median(mesa_ms), s = median(softgl_ms);
       const auto a = softgl::output::read_raw_picture(mesa_pic);
@@ -143,9 +156,13 @@ int main(int argc, char** argv) {
       double within = NAN;
       if (a && b && a->width == b->width && a->height == b->height)
         within = softgl::output::compare_pictures(*a, *b).within_2;
-      if (std::isnan(m) || std::isnan(s)) ++failures;
-      std::printf("| %s | %s | %.2f | %.2f | %.2fx | %.2f%% |\n", scene.name.c_str(), mode.c_str(),
-                  m, s, m / s, 100.0 * within);
+      const bool failed =
+          std::any_of(mesa_ms.begin(), mesa_ms.end(), [](double v) { return std::isnan(v); }) ||
+          std::any_of(softgl_ms.begin(), softgl_ms.end(), [](double v) { return std::isnan(v); });
+      if (failed) ++failures;
+      std::printf("| %s | %s | %.2f | %.2f | %.2fx | %.2f | %.2f | %.2fx | %.2f%% |\n",
+                  scene.name.c_str(), mode.c_str(), m, s, m / s, mesa_fastest, softgl_fastest,
+                  mesa_fastest / softgl_fastest, 100.0 * within);
       std::fflush(stdout);
     }
   }

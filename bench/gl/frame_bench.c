@@ -232,7 +232,9 @@ int main(int argc, char** argv) {
   }
   if (glGetError() != GL_NO_ERROR) fail("GL error while drawing");
   qsort(times, (size_t)frames, sizeof(double), compare_doubles);
-  printf("%.3f\n", times[frames / 2]);
+  /* The median frame, then the fastest: on a shared machine the fastest is the frame least
+     disturbed by others (bench/frame_driver.cpp prints both). */
+  printf("%.3f %.3f\n", times[frames / 2], times[0]);
 
   picture = fopen(argv[6], "wb");
   if (picture == NULL) fail("cannot write the picture");
