@@ -265,12 +265,17 @@ TEST(IsolatedImport, RealAssimpCrashesAndHangsAreErrors) {
     const fs::path path = regression_as_model_file(c.name, ".ply");
     const std::string prefix = "cannot load model '" + path.string() + "': ";
     const std::string message = child_error(path, c.limit);
-    // Under AddressSanitizer the bad read lands elsewhere: it is reported (exit status 1), or
-    // Assimp reads on for longer than the limit.
-    if (kAddressSanitizer && c.what.find("crashed") != std::string::npos) {
-      EXPECT_TRUE(message == prefix + c.what ||
-                  message == prefix + "the importer failed (exit status 1) while reading it" ||
-                  message == prefix + "the importer took longer than 5 s; stopped")
+    // Assimp's bad read past its buffer is SIGSEGV or, where it lands in a mapping past the
+    // end of the file, SIGBUS (seen on one machine under AddressSanitizer); either is the
+    // crash reported by its signal's name. Under AddressSanitizer it may also be reported
+    // (exit status 1), or Assimp reads on for longer than the limit.
+    const bool crash = c.what.find("crashed") != std::string::npos;
+    if (crash) {
+      const std::string bus = prefix + "the importer crashed (SIGBUS) while reading it";
+      EXPECT_TRUE(message == prefix + c.what || message == bus ||
+                  (kAddressSanitizer &&
+                   (message == prefix + "the importer failed (exit status 1) while reading it" ||
+                    message == prefix + "the importer took longer than 5 s; stopped")))
           << message;
     } else {
       EXPECT_EQ(message, prefix + c.what);
