@@ -8,6 +8,7 @@ struct PixelRect {
   int y0 = 0;
   int x1 = 0;
   int y1 = 0;
+  bool operator==(const PixelRect&) const = default;
 };
 
 }  // namespace softgl

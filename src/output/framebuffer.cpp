@@ -73,10 +73,6 @@ PixelRect clamp_rect(const std::optional<PixelRect>& r, int width, int height) {
   return {x0, y0, std::clamp(r->x1, x0, width), std::clamp(r->y1, y0, height)};
 }
 
-bool covers_buffer(const PixelRect& r, int width, int height) {
-  return r.x0 == 0 && r.y0 == 0 && r.x1 == width && r.y1 == height;
-}
-
 }  // namespace
 
 PendingClear Framebuffer::take_pending_clear() {
@@ -111,7 +107,7 @@ void Framebuffer::clear_color(const glm::vec4& rgba, glm::bvec4 mask,
     if (!mask[c]) keep |= 0xFFu << (8 * c);
   }
   const PixelRect r = clamp_rect(scissor, width_, height_);
-  if (keep == 0 && covers_buffer(r, width_, height_)) {
+  if (keep == 0 && r == PixelRect{0, 0, width_, height_}) {
     pending_.color = true;  // written later, and only once (has_pending_clear)
     pending_.color_value = value;
     return;
@@ -130,7 +126,7 @@ void Framebuffer::clear_color(const glm::vec4& rgba, glm::bvec4 mask,
 void Framebuffer::clear_depth(float depth, const std::optional<PixelRect>& scissor) {
   const float value = std::clamp(depth, 0.0f, 1.0f);
   const PixelRect r = clamp_rect(scissor, width_, height_);
-  if (covers_buffer(r, width_, height_)) {
+  if (r == PixelRect{0, 0, width_, height_}) {
     pending_.depth = true;
     pending_.depth_value = value;
     return;

@@ -257,10 +257,8 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   // A deferred clear of the target (Framebuffer::has_pending_clear) is written by each tile
   // as it starts, into the cache the tile's primitives then find it in, when the tiles cover
   // the target; else now, before any thread reads the target.
-  const PixelRect whole{0, 0, ctx.target.width(), ctx.target.height()};
   PendingClear clear;
-  if (grid.area.x0 == whole.x0 && grid.area.y0 == whole.y0 && grid.area.x1 == whole.x1 &&
-      grid.area.y1 == whole.y1) {
+  if (grid.area == PixelRect{0, 0, ctx.target.width(), ctx.target.height()}) {
     clear = ctx.target.take_pending_clear();
   } else {
     ctx.target.resolve_pending_clear();
