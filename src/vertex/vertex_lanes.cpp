@@ -36,8 +36,25 @@ HWY_INLINE void gather(const AttributeArray& array, const glm::vec4& fallback, s
     for (int c = 0; c < 4; ++c) out[c] = hn::Set(df, fallback[c]);
     return;
   }
-  HWY_ALIGN float components[4][kMaxLanes];
   const std::size_t lanes_total = hn::Lanes(df);
+  // A whole vector of tightly packed 3- or 4-component vertices: one interleaved load of all
+  // their components instead of a scalar fetch per lane and component (tiny_1m, packed xyz
+  // positions and normals, one thread, callgrind: 198 -> 115 instructions a vertex).
+  const std::size_t packed = sizeof(float) * static_cast<std::size_t>(array.size);
+  if (n == lanes_total && first + n <= array.count &&
+      (array.stride == 0 || array.stride == packed)) {
+    const float* p = array.data + first * static_cast<std::size_t>(array.size);
+    if (array.size == 3) {
+      hn::LoadInterleaved3(df, p, out[0], out[1], out[2]);
+      out[3] = hn::Set(df, 1.0f);  // fetch's w of a 3-component attribute
+      return;
+    }
+    if (array.size == 4) {
+      hn::LoadInterleaved4(df, p, out[0], out[1], out[2], out[3]);
+      return;
+    }
+  }
+  HWY_ALIGN float components[4][kMaxLanes];
   for (std::size_t i = 0; i < lanes_total; ++i) {
     const glm::vec4 v = i < n ? array.fetch(first + i) : fallback;
     for (int c = 0; c < 4; ++c) components[c][i] = v[c];

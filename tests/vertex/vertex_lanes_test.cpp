@@ -1,7 +1,8 @@
 // The SIMD vertex loop (vertex_lanes.hpp) against process_vertex, one vertex at a time, on
 // random vertices and random states: positions, eye positions, normals and texture
 // coordinates are the same bits; lit colours within 2e-5 (the highlight's exp/log against
-// std::pow, a few float ulps); every lane of a partial last vector and any start offset.
+// std::pow, a few float ulps); every lane of a partial last vector and any start offset;
+// packed, explicitly strided and interleaved arrays.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -17,6 +18,7 @@ namespace {
 
 struct RandomDraw {
   std::vector<float> positions, normals, colors, texcoords;
+  std::vector<float> interleaved;  // positions and normals in one buffer (Layout::Interleaved)
   VertexStream stream;
   DrawState state;
 };
@@ -48,6 +50,32 @@ void make_draw(std::mt19937& rng, std::size_t count, RandomDraw& d) {
   }
   d.stream.positions = array_of(d.positions, position_size, count);
   if (rng() % 4 != 0) d.stream.normals = array_of(d.normals, 3, count);
+  // The loop loads whole vectors of packed 3- and 4-component arrays at once, and takes every
+  // other layout a lane at a time: packed (stride 0 or its own size given) or interleaved.
+  switch (rng() % 3) {
+    case 0:
+      break;
+    case 1:
+      d.stream.positions.stride = sizeof(float) * static_cast<std::size_t>(position_size);
+      d.stream.normals.stride = 3 * sizeof(float);
+      break;
+    default: {
+      const std::size_t floats = static_cast<std::size_t>(position_size) + 3;
+      for (std::size_t i = 0; i < count; ++i) {
+        for (int c = 0; c < position_size; ++c) {
+          d.interleaved.push_back(d.positions[i * static_cast<std::size_t>(position_size) + c]);
+        }
+        for (int c = 0; c < 3; ++c) d.interleaved.push_back(d.normals[3 * i + c]);
+      }
+      d.stream.positions.data = d.interleaved.data();
+      d.stream.positions.stride = floats * sizeof(float);
+      if (!d.stream.normals.empty()) {
+        d.stream.normals.data = d.interleaved.data() + position_size;
+        d.stream.normals.stride = floats * sizeof(float);
+      }
+      break;
+    }
+  }
   if (rng() % 2 != 0) d.stream.colors = array_of(d.colors, 4, count);
   if (rng() % 2 != 0) d.stream.texcoords = array_of(d.texcoords, 2, count);
   d.stream.vertex_count = count;
