@@ -2,6 +2,7 @@
 // The vertex as it leaves vertex processing and travels through assembly, clipping and
 // rasterization: a clip-space position and the varyings interpolated across primitives.
 #include <cmath>
+#include <cstddef>
 #include <glm/glm.hpp>
 
 namespace softgl {
@@ -9,14 +10,21 @@ namespace softgl {
 // Attributes carried from vertex processing to fragments. The clipper blends them linearly in
 // clip space (t * a + (1 - t) * b, gl-rules "Clipping"); the rasterizer interpolates them
 // perspective-correctly (gl-rules "Interpolation").
+//
+// In two parts, each in one cache line of a ClipVertex: what every draw reads first, then
+// (from back_color on) what only some draws read — the back colour of two-sided lighting,
+// texture coordinates, GL_SEPARATE_SPECULAR_COLOR's secondaries. The SIMD vertex loop leaves
+// the second line unwritten where the draw reads none of it (vertex::needs_second_varyings): a
+// geometry-bound draw's time goes to writing its processed vertices.
 struct Varyings {
   // Gouraud and flat: the lit front colour. Phong: the current (vertex) colour, which colour
   // material needs per fragment. Lighting off: the current colour.
   glm::vec4 front_color{1.0f};
-  // The lit back colour under two-sided lighting (Gouraud and flat); else equal to front_color.
-  glm::vec4 back_color{1.0f};
   glm::vec3 eye_position{0.0f};
   glm::vec3 eye_normal{0.0f, 0.0f, 1.0f};
+  // The lit back colour under two-sided lighting (Gouraud and flat); else equal to front_color
+  // (read through shade::facing_color, which takes front_color then).
+  alignas(16) glm::vec4 back_color{1.0f};
   glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
   // GL_SEPARATE_SPECULAR_COLOR (Gouraud and flat): the specular parts of the front and back
   // colours, added after texturing; zero otherwise.
@@ -37,10 +45,13 @@ inline Varyings lerp_varyings(const Varyings& a, const Varyings& b, float t) {
   return r;
 }
 
-struct ClipVertex {
+struct alignas(64) ClipVertex {
   glm::vec4 clip{0.0f, 0.0f, 0.0f, 1.0f};  // clip coordinates (projection * modelview * object)
   Varyings varyings;
 };
+static_assert(sizeof(ClipVertex) == 128 && offsetof(ClipVertex, varyings) == 16 &&
+                  offsetof(Varyings, back_color) == 48,
+              "a ClipVertex's second cache line starts at back_color (Varyings)");
 
 // A clipped vertex after the perspective division and the viewport transform
 // (gl-rules "Coordinates"). Its varyings stay where they were made (the draw's processed

@@ -25,12 +25,12 @@ glm::vec4 shade_unfaced(const DrawContext& ctx, const Varyings& v, const Varying
   glm::vec3 secondary(0.0f);  // GL_SEPARATE_SPECULAR_COLOR's, added after texturing
   switch (ctx.state.shading) {
     case ShadingModel::Flat:
-      color = shade::facing_color(provoking, !back_facing);
-      secondary = shade::facing_secondary(provoking, !back_facing);
+      color = shade::facing_color(ctx.state, provoking, !back_facing);
+      secondary = shade::facing_secondary(ctx.state, provoking, !back_facing);
       break;
     case ShadingModel::Gouraud:
-      color = shade::facing_color(v, !back_facing);
-      secondary = shade::facing_secondary(v, !back_facing);
+      color = shade::facing_color(ctx.state, v, !back_facing);
+      secondary = shade::facing_secondary(ctx.state, v, !back_facing);
       break;
     case ShadingModel::Phong:
       color = shade::shade_phong(ctx.state, v, !back_facing, &secondary);

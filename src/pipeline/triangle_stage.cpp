@@ -166,7 +166,10 @@ void span_shading_of(const DrawContext& ctx, const raster::TriangleSetup& t, boo
     case ShadingModel::Phong:
       return span_phong_of(ctx, t, front_facing, s);
     case ShadingModel::Gouraud:
-      return span_colors_of(t, front_facing ? &Varyings::front_color : &Varyings::back_color,
+      return span_colors_of(t,
+                            front_facing || !shade::back_colors_used(ctx.state)
+                                ? &Varyings::front_color
+                                : &Varyings::back_color,
                             flat_color, s);
     case ShadingModel::Flat:
       return span_colors_of(t, nullptr, flat_color, s);
@@ -295,8 +298,9 @@ void fill_shaded_triangle(DrawContext& ctx, const raster::TriangleSetup& t, bool
           [&](const PixelWeights&) { return flat_secondary; });
       return;
     case ShadingModel::Gouraud: {
-      auto color = front_facing ? &Varyings::front_color : &Varyings::back_color;
-      auto secondary = front_facing ? &Varyings::front_secondary : &Varyings::back_secondary;
+      const bool front = front_facing || !shade::back_colors_used(state);  // facing_color
+      auto color = front ? &Varyings::front_color : &Varyings::back_color;
+      auto secondary = front ? &Varyings::front_secondary : &Varyings::back_secondary;
       fill_finished_triangle(
           ctx, t, [&](const PixelWeights& w) { return interpolate(t, w.perspective, color); },
           [&](const PixelWeights& w) { return interpolate(t, w.perspective, secondary); });
@@ -412,8 +416,9 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
       fill_triangle(ctx, setup, [&](const PixelWeights&) { return *ctx.state.show_culled_as; });
     } else {
       const Varyings& provoking = vertices[primitive.provoking].varyings;
-      fill_shaded_triangle(ctx, setup, front_facing, shade::facing_color(provoking, front_facing),
-                           shade::facing_secondary(provoking, front_facing));
+      fill_shaded_triangle(ctx, setup, front_facing,
+                           shade::facing_color(ctx.state, provoking, front_facing),
+                           shade::facing_secondary(ctx.state, provoking, front_facing));
     }
   }
 }
@@ -487,9 +492,10 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
   // away in the draw's processed vertices. Only flat triangles read it (span_colors_of).
   const std::uint32_t p = primitive.provoking;
   const bool corner_provokes = p == ids[0] || p == ids[1] || p == ids[2];
-  const glm::vec4& flat_color = front_facing && corner_provokes
-                                    ? ctx.window_vertices[p].front_color
-                                    : shade::facing_color(vertices[p].varyings, front_facing);
+  const glm::vec4& flat_color =
+      front_facing && corner_provokes
+          ? ctx.window_vertices[p].front_color
+          : shade::facing_color(ctx.state, vertices[p].varyings, front_facing);
   span_shading_of(ctx, setup, front_facing, flat_color, out.span);
   span_geometry_of(ctx, setup, out.span);
   for (int i = 0; i < 3; ++i) out.edge[i] = setup.edge[i];

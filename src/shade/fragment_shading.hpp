@@ -8,10 +8,17 @@
 
 namespace softgl::shade {
 
+// Whether back-facing polygons take their vertices' back colours: under two-sided lighting
+// (GL 2.1 section 2.14.1). Otherwise the back colour equals the front one, and it is not read:
+// a draw that does not need it may leave it unwritten (vertex::needs_second_varyings).
+inline bool back_colors_used(const DrawState& state) {
+  return state.lighting && state.light.two_sided;
+}
+
 // Flat and Gouraud: the lit colour of the side that faces the viewer (GL 2.1 section 2.14.1:
 // two-sided lighting picks the back colour for back-facing polygons).
-inline const glm::vec4& facing_color(const Varyings& v, bool front_facing) {
-  return front_facing ? v.front_color : v.back_color;
+inline const glm::vec4& facing_color(const DrawState& state, const Varyings& v, bool front_facing) {
+  return front_facing || !back_colors_used(state) ? v.front_color : v.back_color;
 }
 
 // GL 2.1 section 3.9 (color sum): with GL_SEPARATE_SPECULAR_COLOR the secondary colour is
@@ -22,8 +29,11 @@ inline glm::vec4 add_secondary(const DrawState& state, const glm::vec4& color,
   return glm::vec4(glm::min(glm::vec3(color) + secondary, glm::vec3(1.0f)), color.a);
 }
 
-inline const glm::vec3& facing_secondary(const Varyings& v, bool front_facing) {
-  return front_facing ? v.front_secondary : v.back_secondary;
+// The secondary colour of the facing side; read by add_secondary only under
+// GL_SEPARATE_SPECULAR_COLOR with lighting, the draws whose vertices have it written.
+inline const glm::vec3& facing_secondary(const DrawState& state, const Varyings& v,
+                                         bool front_facing) {
+  return front_facing || !back_colors_used(state) ? v.front_secondary : v.back_secondary;
 }
 
 // Phong shading: the interpolated normal renormalised, and the lighting equation evaluated at

@@ -178,6 +178,9 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
   const FloatTag df;
   const std::size_t lanes_total = hn::Lanes(df);
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  // A ClipVertex's second cache line only where the draw reads it (needs_second_varyings):
+  // 1M separate tiny triangles, Gouraud, 2 threads, see the commit for the measured change.
+  const bool second = needs_second_varyings(state);
   // The results of one vector of vertices, interleaved (x0 y0 z0 w0 x1 ...) so that each
   // vertex's vectors are copied into its ClipVertex whole, written back at the end of each
   // step.
@@ -186,13 +189,12 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
 
   for (std::size_t first = begin; first < end; first += lanes_total) {
     const std::size_t n = std::min(lanes_total, end - first);
-    FloatVec object[4], normal_in[4], color[4], texcoord_in[4];
+    FloatVec object[4], normal_in[4], color[4];
     gather(stream.positions, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), first, n, object);
     gather(stream.colors, stream.current_color, first, n, color);
     gather(stream.normals, glm::vec4(stream.current_normal, 0.0f), first, n, normal_in);
-    gather(stream.texcoords, stream.current_texcoord, first, n, texcoord_in);
 
-    FloatVec eye[4], clip[4], texcoord[4];
+    FloatVec eye[4], clip[4];
     transform4(transforms.modelview, object, eye);
     transform4(transforms.modelview_projection, object, clip);
     const FloatVec w = hn::IfThenElse(hn::Ne(eye[3], zero), eye[3], one);
@@ -205,7 +207,6 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
                 hn::IfThenElse(has_length, hn::Div(normal.y, length), normal.y),
                 hn::IfThenElse(has_length, hn::Div(normal.z, length), normal.z)};
     }
-    transform4(state.texture_matrix, texcoord_in, texcoord);
 
     FloatVec front[4], back[4];
     if (lighting == nullptr) {
@@ -224,8 +225,6 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
 
     hn::StoreInterleaved4(clip[0], clip[1], clip[2], clip[3], df, clip_out);
     hn::StoreInterleaved4(front[0], front[1], front[2], front[3], df, front_out);
-    hn::StoreInterleaved4(back[0], back[1], back[2], back[3], df, back_out);
-    hn::StoreInterleaved4(texcoord[0], texcoord[1], texcoord[2], texcoord[3], df, texcoord_out);
     hn::StoreInterleaved3(point.x, point.y, point.z, df, position_out);
     hn::StoreInterleaved3(normal.x, normal.y, normal.z, df, normal_out);
     for (std::size_t i = 0; i < n; ++i) {
@@ -233,12 +232,22 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
       Varyings& o = v.varyings;
       std::memcpy(&v.clip, clip_out + 4 * i, sizeof(v.clip));
       std::memcpy(&o.front_color, front_out + 4 * i, sizeof(o.front_color));
-      std::memcpy(&o.back_color, back_out + 4 * i, sizeof(o.back_color));
-      std::memcpy(&o.texcoord, texcoord_out + 4 * i, sizeof(o.texcoord));
       std::memcpy(&o.eye_position, position_out + 3 * i, sizeof(o.eye_position));
       std::memcpy(&o.eye_normal, normal_out + 3 * i, sizeof(o.eye_normal));
-      o.front_secondary = glm::vec3(0.0f);
-      o.back_secondary = glm::vec3(0.0f);
+    }
+    if (second) {
+      FloatVec texcoord_in[4], texcoord[4];
+      gather(stream.texcoords, stream.current_texcoord, first, n, texcoord_in);
+      transform4(state.texture_matrix, texcoord_in, texcoord);
+      hn::StoreInterleaved4(back[0], back[1], back[2], back[3], df, back_out);
+      hn::StoreInterleaved4(texcoord[0], texcoord[1], texcoord[2], texcoord[3], df, texcoord_out);
+      for (std::size_t i = 0; i < n; ++i) {
+        Varyings& o = out[first + i].varyings;
+        std::memcpy(&o.back_color, back_out + 4 * i, sizeof(o.back_color));
+        std::memcpy(&o.texcoord, texcoord_out + 4 * i, sizeof(o.texcoord));
+        o.front_secondary = glm::vec3(0.0f);
+        o.back_secondary = glm::vec3(0.0f);
+      }
     }
     if (screen.mapping != nullptr) screen_lanes(screen, clip, first, n, out);
   }

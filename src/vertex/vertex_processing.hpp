@@ -20,7 +20,17 @@ struct VertexTransforms {
 
 VertexTransforms make_transforms(const DrawState& state);
 
-// Transforms vertex `index` of `stream` and computes its varyings.
+// Whether a draw reads the second part of its vertices' varyings (Varyings: the second cache
+// line of a ClipVertex): the back colour under two-sided lighting, texture coordinates when
+// texturing, the secondary colours under GL_SEPARATE_SPECULAR_COLOR. Without it the SIMD loop
+// leaves that part as an earlier draw left it, and every reader takes the first part instead
+// (shade::facing_color) or reads none of it.
+inline bool needs_second_varyings(const DrawState& state) {
+  return (state.lighting && (state.light.two_sided || state.light.separate_specular)) ||
+         state.texture.texture != nullptr;
+}
+
+// Transforms vertex `index` of `stream` and computes its varyings (all of them).
 ClipVertex process_vertex(const DrawState& state, const VertexTransforms& transforms,
                           const VertexStream& stream, std::size_t index);
 

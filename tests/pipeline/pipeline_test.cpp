@@ -293,6 +293,63 @@ TEST(Pipeline, ColorMaskAndScissor) {
   EXPECT_EQ(fb.rgba(3, 5), glm::u8vec4(0, 0, 0, 0));
 }
 
+// A draw without two-sided lighting reads no back colour: its processed vertices may keep an
+// earlier draw's (the vertex loop leaves the varyings it does not need unwritten), and its
+// back faces, and their edges in line mode, must show the front colour whatever that earlier
+// draw was. The same draw after two earlier ones of different back materials gives the same
+// pixels, on the span loop, the per-fragment path (an alpha test passing everything) and the
+// line stage, flat and Gouraud, lit and unlit.
+TEST(Pipeline, BackFacesWithoutTwoSidedLightingIgnoreAnEarlierDrawsBackColours) {
+  Vertices v;
+  for (int i = 0; i < 12; ++i) {  // triangles of both windings across the target
+    const float x = -0.95f + 0.15f * static_cast<float>(i);
+    const bool back = i % 2 == 1;
+    v.positions.push_back({x, -0.8f, 0.0f, 1.0f});
+    v.positions.push_back({back ? x : x + 0.3f, back ? 0.8f : -0.7f, 0.0f, 1.0f});
+    v.positions.push_back({back ? x + 0.3f : x, back ? -0.7f : 0.8f, 0.0f, 1.0f});
+    for (int k = 0; k < 3; ++k) {
+      v.colors.push_back({0.2f + 0.05f * static_cast<float>(i), 0.5f, 0.8f, 1.0f});
+      v.normals.push_back(glm::normalize(glm::vec3(0.1f * static_cast<float>(k), 0.2f, 1.0f)));
+    }
+  }
+  Framebuffer fb(96, 64);
+  // The back material's emission, not its diffuse colour: a back face's flipped normal faces
+  // away from the light.
+  const auto lit_state = [&](bool lighting, bool two_sided, const glm::vec4& back_emission) {
+    DrawState s = ndc_state(fb);
+    s.lighting = lighting;
+    s.light.lights[0].enabled = true;
+    s.light.two_sided = two_sided;
+    s.light.back.emission = back_emission;
+    return s;
+  };
+  for (const bool lighting : {true, false}) {
+    for (const ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud}) {
+      for (int path = 0; path < 3; ++path) {
+        DrawState drawn = lit_state(lighting, false, {0.8f, 0.8f, 0.8f, 1.0f});
+        drawn.shading = shading;
+        if (path == 1) drawn.alpha_test = true;  // GL_ALWAYS: the per-fragment path
+        if (path == 2) drawn.polygon_mode_back = PolygonMode::Line;
+        std::vector<std::uint32_t> pictures[2];
+        for (int earlier = 0; earlier < 2; ++earlier) {
+          DrawState before = lit_state(true, true, earlier == 0 ? kRed : kGreen);
+          before.shading = shading;
+          fb.clear_color({0, 0, 0, 1});
+          draw_vertices(fb, before, PrimitiveType::Triangles, v);
+          fb.clear_color({0, 0, 0, 1});
+          draw_vertices(fb, drawn, PrimitiveType::Triangles, v);
+          for (int y = 0; y < fb.height(); ++y) {
+            for (int x = 0; x < fb.width(); ++x) pictures[earlier].push_back(fb.pixel(x, y));
+          }
+        }
+        EXPECT_GT(test::count_pixels_not(fb, pack_rgba8({0, 0, 0, 1})), 500u);
+        EXPECT_EQ(pictures[0], pictures[1]) << "lighting " << lighting << ", shading "
+                                            << static_cast<int>(shading) << ", path " << path;
+      }
+    }
+  }
+}
+
 TEST(Pipeline, MalformedCallsThrow) {
   Framebuffer fb(8, 8);
   DrawState s = ndc_state(fb);

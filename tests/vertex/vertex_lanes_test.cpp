@@ -89,6 +89,10 @@ void make_draw(std::mt19937& rng, std::size_t count, RandomDraw& d) {
   d.state.projection = glm::perspective(0.8f, 1.5f, 0.5f, 40.0f);
   d.state.texture_matrix = glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(0.0f, 0.0f, 1.0f));
   d.state.normalize = rng() % 2 != 0;
+  // Texturing makes the loop write texture coordinates (needs_second_varyings); the loop
+  // reads no texels, so any texture object serves.
+  static const Texture2D any_texture;
+  if (rng() % 2 != 0) d.state.texture.texture = &any_texture;
 }
 
 // A random lighting state of the kind LightingConstants covers: 1-8 lights, directional or
@@ -140,20 +144,38 @@ void expect_near(const glm::vec4& lanes, const glm::vec4& scalar, const char* wh
 void compare(const RandomDraw& d, const shade::LightingConstants* lighting, std::size_t begin) {
   const std::size_t count = d.stream.vertex_count;
   const VertexTransforms transforms = make_transforms(d.state);
-  std::vector<ClipVertex> lanes(count);
+  // Every vertex starts as an earlier draw's: a draw that does not read the second part of
+  // the varyings must leave it so (needs_second_varyings), one that reads it must write it.
+  ClipVertex earlier;
+  earlier.varyings.back_color = glm::vec4(-7.0f);
+  earlier.varyings.texcoord = glm::vec4(-8.0f);
+  earlier.varyings.front_secondary = earlier.varyings.back_secondary = glm::vec3(-9.0f);
+  std::vector<ClipVertex> lanes(count, earlier);
   process_vertices_lanes(d.state, transforms, lighting, d.stream, begin, count, lanes.data(), {});
+  const bool second = needs_second_varyings(d.state);
   for (std::size_t i = begin; i < count; ++i) {
     const ClipVertex scalar = process_vertex(d.state, transforms, d.stream, i);
     const Varyings &a = lanes[i].varyings, &b = scalar.varyings;
     expect_same_bits(lanes[i].clip, scalar.clip, "clip", i);
     expect_same_bits(glm::vec4(a.eye_position, 0), glm::vec4(b.eye_position, 0), "eye", i);
     expect_same_bits(glm::vec4(a.eye_normal, 0), glm::vec4(b.eye_normal, 0), "normal", i);
-    expect_same_bits(a.texcoord, b.texcoord, "texcoord", i);
     if (lighting == nullptr) {
       expect_same_bits(a.front_color, b.front_color, "colour", i);
-      expect_same_bits(a.back_color, b.back_color, "back colour", i);
     } else {
       expect_near(a.front_color, b.front_color, "lit colour", i);
+    }
+    if (!second) {
+      const Varyings& untouched = earlier.varyings;
+      expect_same_bits(a.back_color, untouched.back_color, "unread back colour", i);
+      expect_same_bits(a.texcoord, untouched.texcoord, "unread texcoord", i);
+      ASSERT_EQ(a.front_secondary, untouched.front_secondary);
+      ASSERT_EQ(a.back_secondary, untouched.back_secondary);
+      continue;
+    }
+    expect_same_bits(a.texcoord, b.texcoord, "texcoord", i);
+    if (lighting == nullptr) {
+      expect_same_bits(a.back_color, b.back_color, "back colour", i);
+    } else {
       expect_near(a.back_color, b.back_color, "lit back colour", i);
     }
     ASSERT_EQ(a.front_secondary, glm::vec3(0.0f));
