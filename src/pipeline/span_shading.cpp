@@ -17,6 +17,29 @@
 #include "pipeline/span_shading.hpp"
 #include "shade/lighting_lanes-inl.hpp"
 
+#ifndef SOFTGL_PIPELINE_SPAN_COMPRESS_TABLE
+#define SOFTGL_PIPELINE_SPAN_COMPRESS_TABLE  // once, not once per target
+#include <array>
+namespace softgl::pipeline {
+// For each mask of 8 lanes, the indices of its set lanes in order, 4 bits each, the first
+// lowest: what compress_lanes moves where. At namespace scope: Highway 1.0.3's own AVX2
+// Compress keeps this table in a local constexpr array that GCC 12 copies onto the stack on
+// every call (1 KiB by rep movsq: 42% of the bunny's Phong frame with four calls a stamp).
+constexpr std::array<std::uint32_t, 256> make_compress_table() {
+  std::array<std::uint32_t, 256> table{};
+  for (std::uint32_t mask = 0; mask < 256; ++mask) {
+    std::uint32_t packed = 0, count = 0;
+    for (std::uint32_t lane = 0; lane < 8; ++lane) {
+      if ((mask >> lane) & 1u) packed |= lane << (4 * count++);
+    }
+    table[mask] = packed;
+  }
+  return table;
+}
+alignas(64) inline constexpr std::array<std::uint32_t, 256> kCompressTable = make_compress_table();
+}  // namespace softgl::pipeline
+#endif
+
 HWY_BEFORE_NAMESPACE();
 namespace softgl::pipeline::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
@@ -307,10 +330,71 @@ HWY_INLINE void store_stamp(D d, hn::Vec<D> v, T* p, std::size_t row_length) {
 #endif
 }
 
+// Phong's lighting is most of a small triangle's time, and a stamp holds few of its pixels:
+// the lanes of each stamp that pass the depth test are queued instead — their perspective
+// weights and pixel — and lit a whole vector at a time (light_queued), not a stamp at a
+// time (bunny, 1920x1080: 97k stamps lit a frame, 50k vectors queued). Lanes are lit
+// independently, so each pixel gets the bits it would have got in its stamp.
+constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+struct PhongQueue {
+  HWY_ALIGN float weights[3][2 * kMaxLanes];
+  HWY_ALIGN std::uint32_t pixel[2 * kMaxLanes];  // y * color_row_length + x
+  std::size_t count = 0;                         // below the lane count between stamps
+};
+
+// Lights the first `n` (at most the lane count) queued pixels and writes their colours;
+// removes the lane count's worth from the queue.
+HWY_INLINE void light_queued(const SpanState& state, const SpanTriangle& t, PhongQueue& q,
+                             std::size_t n, std::uint32_t* color) {
+  const FloatTag df;
+  const PixelTag du;
+  const std::size_t lanes = hn::Lanes(df);
+  for (std::size_t i = n; i < lanes; ++i) {  // lanes past the queue: lit, never written
+    for (int k = 0; k < 3; ++k) q.weights[k][i] = 0.0f;
+  }
+  FloatVec perspective[3];
+  for (int k = 0; k < 3; ++k) perspective[k] = hn::Load(df, q.weights[k]);
+  HWY_ALIGN std::uint32_t packed[kMaxLanes];
+  hn::Store(phong_color(t, perspective), du, packed);
+  const std::uint32_t mask = state.write_mask;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t& pixel = color[q.pixel[i]];
+    pixel = mask == 0xFFFFFFFFu ? packed[i] : (pixel & ~mask) | (packed[i] & mask);
+  }
+  if (q.count <= lanes) {
+    q.count = 0;
+    return;
+  }
+  q.count -= lanes;
+  for (int k = 0; k < 3; ++k) {
+    hn::Store(hn::Load(df, q.weights[k] + lanes), df, q.weights[k]);
+  }
+  hn::Store(hn::Load(du, q.pixel + lanes), du, q.pixel);
+}
+
+// Writes the lanes of `v` that `mask` selects to p[0..], in order, and returns how many;
+// may write up to the lane count. Eight lanes (AVX2) through kCompressTable, others through
+// Highway's CompressStore.
+template <class D>
+HWY_INLINE std::size_t compress_lanes(D d, hn::Vec<D> v, hn::Mask<D> mask, hn::TFromD<D>* p) {
+  if constexpr (hn::MaxLanes(D()) == 8) {
+    const hn::RebindToUnsigned<D> du;
+    std::uint8_t bits = 0;
+    hn::StoreMaskBits(d, mask, &bits);
+    const auto shifts = hn::Mul(hn::Iota(du, 0), hn::Set(du, 4u));
+    const auto indices =
+        hn::And(hn::Shr(hn::Set(du, kCompressTable[bits]), shifts), hn::Set(du, 15u));
+    hn::StoreU(hn::TableLookupLanes(v, hn::IndicesFromVec(d, indices)), d, p);
+    return static_cast<std::size_t>(__builtin_popcount(bits));
+  } else {
+    return hn::CompressStore(v, mask, d, p);
+  }
+}
+
 HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t,
                                    const BlockConstants& c, const StampConstants& stamp, int x,
                                    int y, FloatMask covered, const SpanTarget& target,
-                                   std::uint32_t* color, float* depth) {
+                                   std::uint32_t* color, float* depth, PhongQueue* queue) {
   const FloatTag df;
   const PixelTag du;
   const Int32Tag di;
@@ -333,6 +417,21 @@ HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t
     }
   }
   if (hn::AllFalse(df, pass)) return 0;
+  if (queue != nullptr) {  // Phong: lit later, a whole vector at a time (PhongQueue)
+    const hn::Vec<Int32Tag> row_length =
+        hn::Set(di, static_cast<std::int32_t>(target.color_row_length));
+    const hn::Vec<Int32Tag> pixel = hn::Add(
+        hn::Set(di,
+                static_cast<std::int32_t>(static_cast<std::size_t>(y) * target.color_row_length +
+                                          static_cast<std::size_t>(x))),
+        hn::Add(hn::Mul(stamp.row, row_length), stamp.column));
+    for (int k = 0; k < 3; ++k) {
+      compress_lanes(df, perspective[k], pass, queue->weights[k] + queue->count);
+    }
+    queue->count += compress_lanes(du, hn::BitCast(du, pixel), hn::RebindMask(du, pass),
+                                   queue->pixel + queue->count);
+    return hn::CountTrue(df, pass);
+  }
   hn::Vec<PixelTag> packed = lane_color(t, c, perspective);
   const hn::Vec<PixelTag> old = load_stamp(du, color, target.color_row_length);
   if (state.write_mask != 0xFFFFFFFFu) {
@@ -398,6 +497,8 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
   if (lanes >= 8 && e.x0 >= target.writable_x0 && stamps_x1 <= target.writable_x1 &&
       e.y0 >= target.writable_y0 && stamps_y1 <= target.writable_y1) {
     const StampConstants stamp = stamp_constants();
+    PhongQueue phong_queue;
+    PhongQueue* queue = t.shading == SpanShading::Phong ? &phong_queue : nullptr;
     hn::Vec<Int32Tag> step_y[3];
     for (int i = 0; i < 3; ++i) step_y[i] = hn::Set(di, e.step_y[i]);
     for (int y = e.y0; y < e.y1; y += stamp_rows) {
@@ -417,11 +518,17 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
             hn::RebindMask(df, hn::And(any_negative > hn::Set(di, -1), in_box));
         if (hn::AllFalse(df, covered)) continue;
         generated += hn::CountTrue(df, covered);
-        passed +=
-            shade_stamp(state, t, c, stamp, x, y, covered, target,
-                        target.color + static_cast<std::size_t>(y) * target.color_row_length + x,
-                        target.depth + static_cast<std::size_t>(y) * target.depth_row_length + x);
+        passed += shade_stamp(
+            state, t, c, stamp, x, y, covered, target,
+            target.color + static_cast<std::size_t>(y) * target.color_row_length + x,
+            target.depth + static_cast<std::size_t>(y) * target.depth_row_length + x, queue);
+        if (queue != nullptr && queue->count >= lanes) {
+          light_queued(state, t, *queue, lanes, target.color);
+        }
       }
+    }
+    if (queue != nullptr && queue->count > 0) {
+      light_queued(state, t, *queue, queue->count, target.color);
     }
     *fragments = generated;
     return passed;
