@@ -47,38 +47,58 @@ class Framebuffer {
   void clear_depth(float depth = 1.0f, const std::optional<PixelRect>& scissor = std::nullopt);
 
   // Deferred clears. A clear of every pixel (all channels, no scissor or one covering the
-  // buffer) is only recorded; it is written when the pixels are next read or written through
-  // any accessor below, or by a tiled draw, each tile as it starts (take_pending_clear,
-  // apply_clear), while the tile is in the cache (docs/ARCHITECTURE.md "Clears"). Writing
-  // the pending clear from a const accessor makes a framebuffer with one unsafe to read from
-  // two threads at once; draw() takes or writes it before its threads start.
-  bool has_pending_clear() const { return pending_.any(); }
-  // The pending clear, no longer pending: the caller writes it (apply_clear) to every pixel.
+  // buffer) is only recorded; it is written when that buffer's pixels are next read or
+  // written through an accessor below (the colour accessors write a pending colour clear,
+  // the depth accessors a pending depth clear), or by a tiled draw, each tile as it starts
+  // (take_pending_clear, apply_clear), while the tile is in the cache (docs/ARCHITECTURE.md
+  // "Clears"). A tiled draw gives back the depth clear of the tiles it drew nothing in
+  // (defer_depth_clear): a frame that covers a fifth of the target does not write the rest
+  // of its depth. Writing a pending clear from a const accessor makes a framebuffer with one
+  // unsafe to read from two threads at once; draw() takes or writes it before its threads
+  // start.
+  bool has_pending_clear() const { return pending_.any() || !deferred_depth_tiles_.empty(); }
+  bool has_pending_color_clear() const { return pending_.color; }
+  // The pending whole-buffer clear, no longer pending: the caller writes it (apply_clear) to
+  // every pixel. Depth left pending in tiles (defer_depth_clear) stays.
   PendingClear take_pending_clear();
+  // The tiles, of `tile_size` pixels from (0, 0) row by row, whose depth a tiled draw left
+  // to be cleared to *value: non-zero entries. Taken: the caller clears them, or gives them
+  // back. Empty when none are (tiles of another size are written first).
+  std::vector<std::uint8_t> take_deferred_depth_tiles(int tile_size, float* value);
+  // Records that the depth of the tiles `tiles` marks (as take_deferred_depth_tiles returns
+  // them) is still to be cleared to `value`; nothing else of the depth may be pending.
+  void defer_depth_clear(int tile_size, float value, std::vector<std::uint8_t> tiles);
   // Writes `clear` to the pixels of `rect` (inside the buffer).
   void apply_clear(const PendingClear& clear, const PixelRect& rect) const;
-  // Writes the pending clear, if any, to every pixel. Called by the accessors; the GL layer
-  // calls it where OSMesa's user reads the buffer's memory (glFinish, glFlush, ...).
+  // Writes every pending clear. The GL layer writes the colour where OSMesa's user reads
+  // the buffer's memory (glFinish, glFlush, ...: resolve_pending_color_clear).
   void resolve_pending_clear() const {
-    if (pending_.any()) write_pending_clear();
+    resolve_pending_color_clear();
+    resolve_pending_depth_clear();
+  }
+  void resolve_pending_color_clear() const {
+    if (pending_.color) write_pending_color_clear();
+  }
+  void resolve_pending_depth_clear() const {
+    if (pending_.depth || !deferred_depth_tiles_.empty()) write_pending_depth_clear();
   }
 
   // Pixels packed as bytes R, G, B, A in memory order, row_length() pixels per row.
   std::uint32_t* color_data() {
-    resolve_pending_clear();
+    resolve_pending_color_clear();
     return color_;
   }
   const std::uint32_t* color_data() const {
-    resolve_pending_clear();
+    resolve_pending_color_clear();
     return color_;
   }
   int row_length() const { return row_length_; }
   float* depth_data() {
-    resolve_pending_clear();
+    resolve_pending_depth_clear();
     return depth_.data();
   }
   const float* depth_data() const {
-    resolve_pending_clear();
+    resolve_pending_depth_clear();
     return depth_.data();
   }
 
@@ -91,12 +111,12 @@ class Framebuffer {
   const std::vector<std::uint32_t>& fragment_count_buffer() const { return fragment_counts_; }
 
   std::uint32_t pixel(int x, int y) const {
-    resolve_pending_clear();
+    resolve_pending_color_clear();
     return color_[index(x, y)];
   }
   glm::u8vec4 rgba(int x, int y) const;
   float depth(int x, int y) const {
-    resolve_pending_clear();
+    resolve_pending_depth_clear();
     return depth_[depth_index(x, y)];
   }
   // Index of pixel (x, y) in color_data().
@@ -111,7 +131,8 @@ class Framebuffer {
   }
 
  private:
-  void write_pending_clear() const;
+  void write_pending_color_clear() const;
+  void write_pending_depth_clear() const;
 
   int width_;
   int height_;
@@ -121,6 +142,10 @@ class Framebuffer {
   std::vector<float> depth_;
   std::vector<std::uint32_t> fragment_counts_;
   mutable PendingClear pending_;
+  // defer_depth_clear's tiles (empty: none), their size and depth value.
+  mutable std::vector<std::uint8_t> deferred_depth_tiles_;
+  int deferred_tile_size_ = 0;
+  float deferred_depth_value_ = 1.0f;
 };
 
 // Packs a colour in [0, 1] to RGBA8. GL's conversion of a colour in [0, 1] to an 8-bit

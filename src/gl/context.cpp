@@ -112,9 +112,11 @@ void Context::set_y_up(bool y_up) {
 
 void Context::sync_user_buffer() {
   if (!framebuffer_) return;
-  // A deferred clear (Framebuffer::has_pending_clear) reaches the pixels here at the latest,
-  // as llvmpipe's deferred clears and draws reach them at its flushes.
-  framebuffer_->resolve_pending_clear();
+  // A deferred colour clear (Framebuffer::has_pending_clear) reaches the pixels here at the
+  // latest, as llvmpipe's deferred clears and draws reach them at its flushes. The depth
+  // buffer is softgl's own (OSMesaGetDepthBuffer hands out a copy): its clear waits for the
+  // next look at it.
+  framebuffer_->resolve_pending_color_clear();
   if (direct_) return;
   for (int y = 0; y < user_.height; ++y) {
     for (int x = 0; x < user_.width; ++x) {

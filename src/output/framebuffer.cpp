@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "softgl/error.hpp"
 
@@ -52,7 +53,10 @@ Framebuffer::Framebuffer(const Framebuffer& other)
       color_(owned_color_.data()),
       depth_(other.depth_),
       fragment_counts_(other.fragment_counts_),
-      pending_(other.pending_) {
+      pending_(other.pending_),
+      deferred_depth_tiles_(other.deferred_depth_tiles_),
+      deferred_tile_size_(other.deferred_tile_size_),
+      deferred_depth_value_(other.deferred_depth_value_) {
   // A copy always owns its pixels, packed: copying an external buffer's view would alias it.
   for (int y = 0; y < height_; ++y) {
     std::copy_n(other.color_ + other.index(0, y), width_, color_ + index(0, y));
@@ -78,6 +82,7 @@ PixelRect clamp_rect(const std::optional<PixelRect>& r, int width, int height) {
 PendingClear Framebuffer::take_pending_clear() {
   const PendingClear clear = pending_;
   pending_ = PendingClear{};
+  if (clear.depth) deferred_depth_tiles_.clear();  // the whole clear covers them
   return clear;
 }
 
@@ -93,10 +98,58 @@ void Framebuffer::apply_clear(const PendingClear& clear, const PixelRect& rect) 
   }
 }
 
-void Framebuffer::write_pending_clear() const {
-  const PendingClear clear = pending_;
-  pending_ = PendingClear{};
+void Framebuffer::write_pending_color_clear() const {
+  PendingClear clear = pending_;
+  clear.depth = false;
+  pending_.color = false;
   apply_clear(clear, {0, 0, width_, height_});
+}
+
+void Framebuffer::write_pending_depth_clear() const {
+  PendingClear clear = pending_;
+  clear.color = false;
+  pending_.depth = false;
+  if (clear.depth) {  // a whole clear after the tiles were deferred covers them
+    deferred_depth_tiles_.clear();
+    apply_clear(clear, {0, 0, width_, height_});
+    return;
+  }
+  std::vector<std::uint8_t> tiles;
+  tiles.swap(deferred_depth_tiles_);
+  clear.depth = true;
+  clear.depth_value = deferred_depth_value_;
+  const int size = deferred_tile_size_, columns = (width_ + size - 1) / size;
+  for (std::size_t tile = 0; tile < tiles.size(); ++tile) {
+    if (tiles[tile] == 0) continue;
+    const int x0 = static_cast<int>(tile) % columns * size;
+    const int y0 = static_cast<int>(tile) / columns * size;
+    apply_clear(clear, {x0, y0, std::min(x0 + size, width_), std::min(y0 + size, height_)});
+  }
+}
+
+std::vector<std::uint8_t> Framebuffer::take_deferred_depth_tiles(int tile_size, float* value) {
+  if (deferred_depth_tiles_.empty()) return {};
+  if (tile_size != deferred_tile_size_) {
+    resolve_pending_depth_clear();
+    return {};
+  }
+  *value = deferred_depth_value_;
+  return std::exchange(deferred_depth_tiles_, {});
+}
+
+void Framebuffer::defer_depth_clear(int tile_size, float value, std::vector<std::uint8_t> tiles) {
+  if (tile_size <= 0 || pending_.depth || !deferred_depth_tiles_.empty()) {
+    throw Error("framebuffer: a depth clear deferred over a pending one");
+  }
+  const int columns = (width_ + tile_size - 1) / tile_size;
+  const int rows = (height_ + tile_size - 1) / tile_size;
+  if (tiles.size() != static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows)) {
+    throw Error("framebuffer: deferred depth tiles do not match the buffer");
+  }
+  if (std::none_of(tiles.begin(), tiles.end(), [](std::uint8_t t) { return t != 0; })) return;
+  deferred_depth_tiles_ = std::move(tiles);
+  deferred_tile_size_ = tile_size;
+  deferred_depth_value_ = value;
 }
 
 void Framebuffer::clear_color(const glm::vec4& rgba, glm::bvec4 mask,
@@ -112,7 +165,7 @@ void Framebuffer::clear_color(const glm::vec4& rgba, glm::bvec4 mask,
     pending_.color_value = value;
     return;
   }
-  resolve_pending_clear();
+  resolve_pending_color_clear();
   for (int y = r.y0; y < r.y1; ++y) {
     std::uint32_t* row = color_ + index(0, y);
     if (keep == 0) {
@@ -127,11 +180,11 @@ void Framebuffer::clear_depth(float depth, const std::optional<PixelRect>& sciss
   const float value = std::clamp(depth, 0.0f, 1.0f);
   const PixelRect r = clamp_rect(scissor, width_, height_);
   if (r == PixelRect{0, 0, width_, height_}) {
-    pending_.depth = true;
+    pending_.depth = true;  // it covers any tiles deferred before (write_pending_depth_clear)
     pending_.depth_value = value;
     return;
   }
-  resolve_pending_clear();
+  resolve_pending_depth_clear();
   for (int y = r.y0; y < r.y1; ++y) {
     std::fill_n(depth_.data() + depth_index(r.x0, y), std::max(0, r.x1 - r.x0), value);
   }

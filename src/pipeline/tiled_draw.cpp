@@ -257,12 +257,32 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   // A deferred clear of the target (Framebuffer::has_pending_clear) is written by each tile
   // as it starts, into the cache the tile's primitives then find it in, when the tiles cover
   // the target; else now, before any thread reads the target.
+  // A tile that no primitive touches writes the colour of the clear but leaves its depth
+  // clear pending (Framebuffer::defer_depth_clear), as does one whose depth clear an
+  // earlier draw left pending: depth_tiles marks the tiles whose depth is to be cleared to
+  // depth_value, in and out.
   PendingClear clear;
-  if (grid.area == PixelRect{0, 0, ctx.target.width(), ctx.target.height()}) {
+  std::vector<std::uint8_t> depth_tiles;
+  float depth_value = 1.0f;
+  const bool whole_target = grid.area == PixelRect{0, 0, ctx.target.width(), ctx.target.height()};
+  if (whole_target) {
     clear = ctx.target.take_pending_clear();
+    if (clear.depth) {
+      depth_tiles.assign(tiles, 1);
+      depth_value = clear.depth_value;
+      clear.depth = false;
+    } else {
+      depth_tiles = ctx.target.take_deferred_depth_tiles(kTileSize, &depth_value);
+    }
   } else {
     ctx.target.resolve_pending_clear();
   }
+  const auto touched = [&](std::size_t tile) {
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+      if (!bins[chunk * tiles + tile].empty()) return true;
+    }
+    return false;
+  };
   parallel_for_range(tiles, 1, threads, [&](std::size_t first, std::size_t last) {
     DrawStats not_counted;
     for (std::size_t tile = first; tile < last; ++tile) {
@@ -270,6 +290,14 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       static_cast<DrawConstants&>(t) = ctx;  // everything the draw decided, then the tile
       t.tile_rect = grid.tile(static_cast<int>(tile));
       if (clear.any()) ctx.target.apply_clear(clear, t.tile_rect);
+      if (!depth_tiles.empty() && depth_tiles[tile] != 0) {
+        if (!touched(tile)) continue;  // its depth stays to be cleared
+        PendingClear depth_clear;
+        depth_clear.depth = true;
+        depth_clear.depth_value = depth_value;
+        ctx.target.apply_clear(depth_clear, t.tile_rect);
+        depth_tiles[tile] = 0;
+      }
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         const std::vector<std::uint32_t>& bin = bins[chunk * tiles + tile];
         for (std::size_t k = 0; k < bin.size(); ++k) {
@@ -288,6 +316,9 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
     }
   });
 
+  if (!depth_tiles.empty()) {
+    ctx.target.defer_depth_clear(kTileSize, depth_value, std::move(depth_tiles));
+  }
   for (const DrawStats& s : chunk_stats) ctx.stats += s;
   for (const DrawStats& s : tile_stats) ctx.stats += s;
 }

@@ -129,10 +129,12 @@ TEST(Framebuffer, WholeClearsWaitUntilThePixelsAreLookedAt) {
   EXPECT_TRUE(fb.has_pending_clear());
   EXPECT_EQ(memory[0], 7u) << "a whole clear is recorded, not written";
   EXPECT_EQ(fb.rgba(3, 2), glm::u8vec4(255, 0, 0, 255));
-  EXPECT_FALSE(fb.has_pending_clear());
+  EXPECT_FALSE(fb.has_pending_color_clear());
+  EXPECT_TRUE(fb.has_pending_clear()) << "the depth clear waits for a look at the depth";
   EXPECT_EQ(memory[5 * 2 + 3], pack_rgba8({1, 0, 0, 1}));
   EXPECT_EQ(memory[4], 7u) << "past the width of a row: not the framebuffer's";
   EXPECT_EQ(fb.depth(0, 0), 0.25f);
+  EXPECT_FALSE(fb.has_pending_clear());
 
   // A clear of part of the buffer (a colour mask, a scissor) writes the pending one first.
   fb.clear_color({0, 0, 1, 1});
@@ -155,6 +157,49 @@ TEST(Framebuffer, WholeClearsWaitUntilThePixelsAreLookedAt) {
   EXPECT_EQ(fb.rgba(1, 1), glm::u8vec4(255, 255, 255, 255));
   EXPECT_EQ(fb.rgba(3, 1), glm::u8vec4(0, 255, 255, 255));
   EXPECT_EQ(fb.rgba(1, 0), glm::u8vec4(0, 255, 255, 255));
+}
+
+TEST(Framebuffer, DeferredDepthTilesAreWrittenWhenTheDepthIsLookedAt) {
+  // 5 x 3 pixels in tiles of 2: 3 x 2 tiles, the last column and row partial.
+  Framebuffer fb(5, 3);
+  fb.clear_depth(0.5f, PixelRect{0, 0, 5, 2});  // scissored: written now
+  std::vector<std::uint8_t> tiles{0, 1, 0, 0, 0, 1};
+  fb.defer_depth_clear(2, 0.75f, tiles);
+  EXPECT_TRUE(fb.has_pending_clear());
+  EXPECT_FALSE(fb.has_pending_color_clear());
+  EXPECT_THROW(fb.defer_depth_clear(2, 0.1f, tiles), Error) << "over a pending one";
+  const Framebuffer copy = fb;
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 5; ++x) {
+      const bool deferred = (x / 2 == 1 && y / 2 == 0) || (x / 2 == 2 && y / 2 == 1);
+      const float before = y < 2 ? 0.5f : 1.0f;
+      EXPECT_EQ(fb.depth(x, y), deferred ? 0.75f : before) << x << ", " << y;
+      EXPECT_EQ(copy.depth(x, y), fb.depth(x, y)) << "a copy keeps them pending too";
+    }
+  }
+  EXPECT_FALSE(fb.has_pending_clear());
+
+  // Taken by a draw of the same tiles; another size writes them first.
+  fb.defer_depth_clear(2, 0.25f, std::vector<std::uint8_t>{1, 0, 0, 0, 0, 0});
+  float value = 0.0f;
+  EXPECT_TRUE(fb.take_deferred_depth_tiles(3, &value).empty());
+  EXPECT_EQ(fb.depth_data()[0], 0.25f) << "written, not lost";
+  fb.defer_depth_clear(2, 0.125f, std::vector<std::uint8_t>{0, 0, 1, 0, 0, 0});
+  EXPECT_EQ(fb.take_deferred_depth_tiles(2, &value), (std::vector<std::uint8_t>{0, 0, 1, 0, 0, 0}));
+  EXPECT_EQ(value, 0.125f);
+  EXPECT_FALSE(fb.has_pending_clear());
+  EXPECT_EQ(fb.depth(4, 0), 0.5f) << "taken: the taker writes them";
+
+  // A whole clear covers deferred tiles, whether written or taken.
+  fb.defer_depth_clear(2, 0.125f, std::vector<std::uint8_t>{1, 1, 1, 1, 1, 1});
+  fb.clear_depth(0.875f);
+  EXPECT_EQ(fb.depth(0, 0), 0.875f);
+  fb.defer_depth_clear(2, 0.125f, std::vector<std::uint8_t>{1, 1, 1, 1, 1, 1});
+  fb.clear_depth(0.625f);
+  const PendingClear taken = fb.take_pending_clear();
+  EXPECT_TRUE(taken.depth);
+  EXPECT_FALSE(fb.has_pending_clear()) << "the taken clear covers the deferred tiles";
+  EXPECT_THROW(fb.defer_depth_clear(2, 0.1f, std::vector<std::uint8_t>(5, 1)), Error);
 }
 
 }  // namespace

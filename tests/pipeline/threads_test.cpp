@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 #include <random>
 
@@ -183,8 +184,73 @@ TEST(Threads, ClearsDeferredBetweenDrawsAreTheSameOnEveryThreadCount) {
     for (const int threads : {1, 2, 8}) {
       SCOPED_TRACE(threads);
       const Result tiled = render(scene, threads, kWidth, kHeight, true);
-      EXPECT_FALSE(tiled.fb.has_pending_clear()) << "written by the tiles, not on reading";
+      EXPECT_FALSE(tiled.fb.has_pending_color_clear()) << "written by the tiles, not on reading";
       expect_same(serial, tiled);
+    }
+  }
+}
+
+// Scenes drawn small in one corner of the target leave most tiles untouched: their depth
+// clear stays pending (Framebuffer::defer_depth_clear) through the next draws and clears —
+// a depth clear alone, a colour clear alone, both — and the colour and depth bytes are the
+// serial loop's in the end.
+TEST(Threads, DepthClearsLeftInUntouchedTilesAreTheSameOnEveryThreadCount) {
+  constexpr int kWidth = 300, kHeight = 200;
+  const auto draw_sequence = [&](const Scene& a, const Scene& b, int threads, bool* deferred) {
+    Framebuffer fb(kWidth, kHeight);
+    const auto draw_scene = [&](const Scene& scene) {
+      const test::Vertices& v = scene.vertices;
+      DrawCall call;
+      call.primitive = scene.type;
+      call.state = &scene.state;
+      call.vertices.positions = {&v.positions[0].x, 4, sizeof(glm::vec4), v.positions.size()};
+      call.vertices.colors = {&v.colors[0].x, 4, sizeof(glm::vec4), v.colors.size()};
+      call.vertices.normals = {&v.normals[0].x, 3, sizeof(glm::vec3), v.normals.size()};
+      if (scene.texture != nullptr) {
+        call.vertices.texcoords = {&scene.texcoords[0].x, 2, sizeof(glm::vec2),
+                                   scene.texcoords.size()};
+      }
+      call.vertices.vertex_count = v.positions.size();
+      draw(call, fb, nullptr, DrawExecution{std::max(threads, 1), threads > 0});
+    };
+    fb.clear_color({0.1f, 0.2f, 0.3f, 1.0f});
+    fb.clear_depth(1.0f);
+    draw_scene(a);
+    *deferred = fb.has_pending_clear() && !fb.has_pending_color_clear();
+    fb.clear_depth(0.7f);
+    draw_scene(b);
+    fb.clear_color({0.7f, 0.1f, 0.4f, 0.5f});
+    draw_scene(a);
+    fb.clear_color({0.3f, 0.3f, 0.3f, 1.0f});
+    fb.clear_depth(0.9f);
+    draw_scene(b);
+    return fb;
+  };
+  const auto in_corner = [](Scene scene, float x, float y) {
+    scene.state.modelview = glm::translate(glm::mat4(1.0f), glm::vec3(x, y, -1.0f)) *
+                            glm::scale(glm::mat4(1.0f), glm::vec3(0.15f, 0.15f, 1.0f));
+    scene.state.scissor.reset();  // the draw's area is the whole target
+    // None far outside or beyond the near and far planes: a primitive to clip may touch any
+    // tile (it is binned to all).
+    for (glm::vec4& p : scene.vertices.positions) {
+      p = glm::vec4(glm::clamp(glm::vec2(p), -1.6f, 1.6f), glm::clamp(p.z, -0.2f, 0.2f), 1.0f);
+    }
+    scene.state.clip_planes_enabled = 0;
+    return scene;
+  };
+  for (std::uint32_t seed = 0; seed < 24; ++seed) {
+    SCOPED_TRACE(seed);
+    const Scene a = in_corner(random_scene(seed, kWidth, kHeight), -0.4f, -0.3f);
+    const Scene b = in_corner(random_scene(seed + 100, kWidth, kHeight), 0.4f, 0.3f);
+    bool deferred = false;
+    const Framebuffer serial = draw_sequence(a, b, 0, &deferred);
+    for (const int threads : {1, 2, 8}) {
+      SCOPED_TRACE(threads);
+      const Framebuffer tiled = draw_sequence(a, b, threads, &deferred);
+      EXPECT_TRUE(deferred) << "the first draw left the depth of its empty tiles pending";
+      const std::size_t pixels = std::size_t{kWidth} * kHeight;
+      EXPECT_EQ(std::memcmp(serial.color_data(), tiled.color_data(), pixels * 4), 0);
+      EXPECT_EQ(std::memcmp(serial.depth_data(), tiled.depth_data(), pixels * 4), 0);
     }
   }
 }
