@@ -1,5 +1,7 @@
 #include "gl/arrays.hpp"
 
+#include <type_traits>
+
 #include <algorithm>
 #include <cstdint>
 
@@ -178,7 +180,11 @@ bool direct_arrays(const Context& c, const Elements& elements, std::vector<std::
     return false;
   }
   bool in_order = range == elements.size();
-  for (std::size_t i = 0; in_order && i < elements.size(); ++i) in_order = elements[i] == *lo + i;
+  if constexpr (!std::is_same_v<Elements, ConsecutiveElements>) {
+    for (std::size_t i = 0; in_order && i < elements.size(); ++i) {
+      in_order = elements[i] == *lo + i;
+    }
+  }
   if (in_order) {
     indices.clear();
     s.vertex_count = range;
@@ -201,6 +207,8 @@ template bool direct_arrays(const Context&, const TypedIndices<GLushort>&,
                             std::vector<std::uint32_t>&, DirectArrays&, const ElementRange*);
 template bool direct_arrays(const Context&, const TypedIndices<GLuint>&,
                             std::vector<std::uint32_t>&, DirectArrays&, const ElementRange*);
+template bool direct_arrays(const Context&, const ConsecutiveElements&, std::vector<std::uint32_t>&,
+                            DirectArrays&, const ElementRange*);
 
 bool set_interleaved_arrays(Context& c, GLenum format, GLsizei stride, const void* pointer) {
   // Table 2.5: texcoord size, colour size and type, whether a normal, vertex size, and the

@@ -63,7 +63,15 @@ struct TypedIndices {
   }
 };
 
-// For `Elements` std::span<const std::size_t> and TypedIndices<GLubyte, GLushort, GLuint>.
+// glDrawArrays' elements first, first + 1, ..., first + count - 1, never stored as a list.
+struct ConsecutiveElements {
+  std::size_t first = 0, count = 0;
+  std::size_t size() const { return count; }
+  std::size_t operator[](std::size_t i) const { return first + i; }
+};
+
+// For `Elements` std::span<const std::size_t>, TypedIndices<GLubyte, GLushort, GLuint> and
+// ConsecutiveElements.
 template <class Elements>
 bool direct_arrays(const Context& c, const Elements& elements, std::vector<std::uint32_t>& indices,
                    DirectArrays& out, const ElementRange* range = nullptr);

@@ -76,6 +76,12 @@ bool reads_mapped_buffer(const Context& c) {
 std::span<const std::size_t> element_list(Context&, std::span<const std::size_t> list) {
   return list;
 }
+std::span<const std::size_t> element_list(Context& c, const ConsecutiveElements& elements) {
+  std::vector<std::size_t>& list = c.element_scratch;
+  list.resize(elements.size());
+  std::iota(list.begin(), list.end(), elements.first);
+  return list;
+}
 template <class Index>
 std::span<const std::size_t> element_list(Context& c, const TypedIndices<Index>& indices) {
   std::vector<std::size_t>& list = c.element_scratch;
@@ -160,15 +166,16 @@ void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   else if (mode > GL_POLYGON)
     error = GL_INVALID_ENUM;
   // Without the vertex array nothing is drawn (section 2.8), and elements beyond what the
-  // arrays' buffer objects hold draw nothing: both checked before the element list is made,
-  // so a count of two billion costs nothing.
+  // arrays' buffer objects hold draw nothing: both checked first, so a count of two billion
+  // costs nothing. The elements are consecutive: no list of them is made (ConsecutiveElements)
+  // unless they must be gathered.
   const bool fits =
       error == GL_NO_ERROR && c->vertex_array.enabled &&
       static_cast<std::size_t>(first) + static_cast<std::size_t>(count) <= elements_in_buffers(*c);
-  std::vector<std::size_t>& indices = c->element_scratch;
-  indices.resize(fits ? static_cast<std::size_t>(count) : 0);
-  std::iota(indices.begin(), indices.end(), static_cast<std::size_t>(first < 0 ? 0 : first));
-  draw_elements_now(*c, error, mode, std::span<const std::size_t>(indices));
+  const ConsecutiveElements elements{static_cast<std::size_t>(first < 0 ? 0 : first),
+                                     fits ? static_cast<std::size_t>(count) : 0};
+  const ElementRange range{elements.first, elements.first + elements.count - 1};
+  draw_elements_now(*c, error, mode, elements, elements.count != 0 ? &range : nullptr);
 }
 
 namespace {
