@@ -181,8 +181,10 @@ bool direct_arrays(const Context& c, const Elements& elements, std::vector<std::
   }
   bool in_order = range == elements.size();
   if constexpr (!std::is_same_v<Elements, ConsecutiveElements>) {
-    for (std::size_t i = 0; in_order && i < elements.size(); ++i) {
-      in_order = elements[i] == *lo + i;
+    if (!bounds.consecutive) {
+      for (std::size_t i = 0; in_order && i < elements.size(); ++i) {
+        in_order = elements[i] == *lo + i;
+      }
     }
   }
   if (in_order) {

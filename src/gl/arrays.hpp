@@ -47,6 +47,7 @@ struct DirectArrays {
 // `range`, where the caller knows them: the smallest and largest element (else found here).
 struct ElementRange {
   std::size_t smallest = 0, largest = 0;
+  bool consecutive = false;  // known to be smallest, smallest + 1, ... in order
 };
 // The program's own element indices of type Index (glDrawElements' GL_UNSIGNED_BYTE, _SHORT,
 // _INT), read as the unsigned integers they are whatever their alignment: a mesh's millions

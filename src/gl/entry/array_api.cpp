@@ -174,7 +174,7 @@ void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
       static_cast<std::size_t>(first) + static_cast<std::size_t>(count) <= elements_in_buffers(*c);
   const ConsecutiveElements elements{static_cast<std::size_t>(first < 0 ? 0 : first),
                                      fits ? static_cast<std::size_t>(count) : 0};
-  const ElementRange range{elements.first, elements.first + elements.count - 1};
+  const ElementRange range{elements.first, elements.first + elements.count - 1, true};
   draw_elements_now(*c, error, mode, elements, elements.count != 0 ? &range : nullptr);
 }
 
@@ -208,13 +208,18 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
       const auto draw_typed = [&]<class Index>(Index) {
         const TypedIndices<Index> typed{static_cast<const unsigned char*>(base),
                                         static_cast<std::size_t>(count)};
-        Index smallest = std::numeric_limits<Index>::max(), largest = 0;  // in the index type:
-        for (std::size_t i = 0; i < typed.size(); ++i) {                  // vector lanes
+        // In the index type (vector lanes), and in the same pass whether they are consecutive
+        // (a draw of the mesh's vertices in order, which direct_arrays then need not check).
+        Index smallest = std::numeric_limits<Index>::max(), largest = 0;
+        const auto first_index = count > 0 ? static_cast<Index>(typed[0]) : Index{0};
+        bool consecutive = true;
+        for (std::size_t i = 0; i < typed.size(); ++i) {
           const auto index = static_cast<Index>(typed[i]);
           smallest = std::min(smallest, index);
           largest = std::max(largest, index);
+          consecutive &= static_cast<std::size_t>(index) == first_index + i;
         }
-        const ElementRange range{smallest, largest};
+        const ElementRange range{smallest, largest, consecutive};
         draw_elements_now(*c, error, mode, typed, typed.size() != 0 ? &range : nullptr);
       };
       if (type == GL_UNSIGNED_BYTE) return draw_typed(GLubyte{});

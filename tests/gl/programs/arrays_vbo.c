@@ -43,6 +43,22 @@ int main(int argc, char** argv) {
   glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_INT, elements);
   log_error("float + ubyte");
 
+  /* Float arrays only (the pipeline reads them in place) and elements in an order of their
+   * own that covers every vertex once: drawn as listed, a strip of the corners 0, 1, 3, 2
+   * that fills the square (in 0, 1, 2, 3 order it would leave a quarter out). */
+  {
+    const GLuint strip_elements[4] = {0, 1, 3, 2};
+    glDisableClientState(GL_COLOR_ARRAY);
+    glColor3f(0.2f, 0.9f, 0.5f);
+    glPushMatrix();
+    glTranslatef(100.0f, 8.0f, 0.0f);
+    glScalef(0.5f, 0.5f, 1.0f);
+    glDrawElements(GL_TRIANGLE_STRIP, 4, GL_UNSIGNED_INT, strip_elements);
+    glPopMatrix();
+    glEnableClientState(GL_COLOR_ARRAY);
+    log_error("permuted elements");
+  }
+
   /* Short positions (size 3), double colours (size 3), glDrawArrays as a polygon. */
   glVertexPointer(3, GL_SHORT, 0, short_positions);
   glColorPointer(3, GL_DOUBLE, 0, double_colors);
