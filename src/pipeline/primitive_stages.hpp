@@ -32,10 +32,19 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
 // the coverage itself (span_shading.hpp, kSmallTriangleSize).
 struct PreparedTriangle {
   SpanTriangle span;
-  raster::EdgeFunction edge[3];
+  // The edge functions (raster::EdgeFunction) in 16 bytes each, not 32: a and b are
+  // differences of snapped coordinates, below 2^30 for any vertex setup accepts
+  // (raster::kMaxWindowCoordinate) and below 2^25 in the guard band, where prepared triangles
+  // lie; the biases of the three edges (0 or -1) are bits 0..2 of edge_biases.
+  struct Edge {
+    std::int32_t a = 0, b = 0;
+    std::int64_t c = 0;
+  } edge[3];
   PixelRect bounds;
+  std::uint8_t edge_biases = 0;
   bool small = false;
 };
+static_assert(sizeof(PreparedTriangle) <= 224, "a prepared triangle in 3.5 cache lines");
 
 // Whether the draw's triangles can be prepared: the half-space rasterizer, the span loop's
 // shading, filled polygons, no culled faces shown.

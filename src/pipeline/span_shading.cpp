@@ -125,10 +125,11 @@ HWY_INLINE Vec3Lanes interpolate3(const FloatVec weights[3], const float* v) {
 }
 
 // shade_phong + evaluate_lighting for the state LightingConstants covers, packed to RGBA8.
-HWY_INLINE hn::Vec<PixelTag> phong_color(const SpanTriangle& t, const FloatVec perspective[3]) {
+HWY_INLINE hn::Vec<PixelTag> phong_color(const SpanState& state, const SpanTriangle& t,
+                                         const FloatVec perspective[3]) {
   const FloatTag df;
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-  const shade::LightingConstants& lighting = *t.lighting;
+  const shade::LightingConstants& lighting = *state.lighting;
   const shade::ConstantSide& side = lighting.sides[t.side];
   const Vec3Lanes point = interpolate3(perspective, t.vertex_values);
   // The interpolated normal renormalised; (0, 0, 1) where it is zero; flipped for the back.
@@ -213,10 +214,10 @@ HWY_INLINE FloatVec lane_depth(const SpanState& state, const BlockConstants& c,
 }
 
 // The packed RGBA8 colour of the lanes.
-HWY_INLINE hn::Vec<PixelTag> lane_color(const SpanTriangle& t, const BlockConstants& c,
-                                        const FloatVec perspective[3]) {
+HWY_INLINE hn::Vec<PixelTag> lane_color(const SpanState& state, const SpanTriangle& t,
+                                        const BlockConstants& c, const FloatVec perspective[3]) {
   const PixelTag du;
-  if (t.shading == SpanShading::Phong) return phong_color(t, perspective);
+  if (t.shading == SpanShading::Phong) return phong_color(state, t, perspective);
   if (t.shading == SpanShading::Flat) return c.flat_color;
   hn::Vec<PixelTag> packed = hn::Zero(du);
   for (int ch = 0; ch < 4; ++ch) {
@@ -257,7 +258,7 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
   // Hidden blocks skip Phong's lighting; for flat and Gouraud the branch costs more than the
   // shading it would skip.
   if (t.shading == SpanShading::Phong && hn::AllFalse(df, pass)) return 0;
-  hn::Vec<PixelTag> packed = lane_color(t, c, perspective);
+  hn::Vec<PixelTag> packed = lane_color(state, t, c, perspective);
   const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
   // A whole block is read, blended and written whole, as its depth is: AVX2's masked store
   // (vpmaskmovd) is slow on AMD (layers flat, 2 threads: 49.8 -> 27.7 ms, min of 6 runs).
@@ -355,7 +356,7 @@ HWY_INLINE void light_queued(const SpanState& state, const SpanTriangle& t, Phon
   FloatVec perspective[3];
   for (int k = 0; k < 3; ++k) perspective[k] = hn::Load(df, q.weights[k]);
   HWY_ALIGN std::uint32_t packed[kMaxLanes];
-  hn::Store(phong_color(t, perspective), du, packed);
+  hn::Store(phong_color(state, t, perspective), du, packed);
   const std::uint32_t mask = state.write_mask;
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t& pixel = color[q.pixel[i]];
@@ -432,7 +433,7 @@ HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t
                                    queue->pixel + queue->count);
     return hn::CountTrue(df, pass);
   }
-  hn::Vec<PixelTag> packed = lane_color(t, c, perspective);
+  hn::Vec<PixelTag> packed = lane_color(state, t, c, perspective);
   const hn::Vec<PixelTag> old = load_stamp(du, color, target.color_row_length);
   if (state.write_mask != 0xFFFFFFFFu) {
     packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));

@@ -18,7 +18,7 @@
 
 namespace softgl::pipeline {
 
-enum class SpanShading { Flat, Gouraud, Phong };
+enum class SpanShading : std::uint8_t { Flat, Gouraud, Phong };
 
 // What the loop needs of one set-up triangle.
 struct SpanTriangle {
@@ -32,9 +32,8 @@ struct SpanTriangle {
   float vertex_values[18] = {};
   std::uint32_t flat_color = 0;  // flat: the packed colour of every fragment
   SpanShading shading = SpanShading::Flat;
-  // Phong: the lighting (per-pixel lighting in the loop covers the state LightingConstants
-  // covers), the side lit and whether its normal is flipped (the back of two-sided lighting).
-  const shade::LightingConstants* lighting = nullptr;
+  // Phong: the side lit and whether its normal is flipped (the back of two-sided lighting);
+  // the lighting is the draw's (SpanState::lighting).
   std::uint8_t side = 0;
   bool flip_normal = false;
 
@@ -49,6 +48,9 @@ struct SpanState {
   double depth_steps = 16777215.0;  // 2^depth_bits - 1
   double depth_step = 1.0 / 16777215.0;
   std::uint32_t write_mask = 0xFFFFFFFFu;
+  // Phong: the lighting (per-pixel lighting in the loop covers the state LightingConstants
+  // covers); one for the draw, not a copy of the pointer in each triangle's record.
+  const shade::LightingConstants* lighting = nullptr;
 };
 
 // One run of covered pixels x_begin <= x < x_end on row y (pixel centres (x + 1/2, y + 1/2)).

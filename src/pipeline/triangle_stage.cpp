@@ -147,7 +147,6 @@ void span_phong_of(const DrawContext& ctx, const raster::TriangleSetup& t, bool 
       s.vertex_values[SpanTriangle::kEyeNormals + 3 * k + c] = v.eye_normal[c];
     }
   }
-  s.lighting = ctx.phong;
   const bool back = !front_facing && ctx.state.light.two_sided;
   s.side = back ? 1 : 0;
   s.flip_normal = back;
@@ -498,7 +497,12 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
           : shade::facing_color(ctx.state, vertices[p].varyings, front_facing);
   span_shading_of(ctx, setup, front_facing, flat_color, out.span);
   span_geometry_of(ctx, setup, out.span);
-  for (int i = 0; i < 3; ++i) out.edge[i] = setup.edge[i];
+  out.edge_biases = 0;
+  for (int i = 0; i < 3; ++i) {
+    const raster::EdgeFunction& e = setup.edge[i];
+    out.edge[i] = {static_cast<std::int32_t>(e.a), static_cast<std::int32_t>(e.b), e.c};
+    if (e.bias != 0) out.edge_biases |= static_cast<std::uint8_t>(1u << i);
+  }
   out.bounds = setup.bounds;
   out.small = is_small(setup);
   return Preparation::Prepared;
@@ -506,7 +510,10 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
 
 void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle) {
   raster::TriangleSetup& setup = ctx.setup;  // what the coverage walk reads: edges, bounds
-  for (int i = 0; i < 3; ++i) setup.edge[i] = triangle.edge[i];
+  for (int i = 0; i < 3; ++i) {
+    const PreparedTriangle::Edge& e = triangle.edge[i];
+    setup.edge[i] = {e.a, e.b, e.c, (triangle.edge_biases >> i) & 1u ? -1 : 0};
+  }
   setup.bounds = triangle.bounds;
   shade_covered_spans(ctx, setup, triangle.span, triangle.small);
 }
