@@ -1,13 +1,15 @@
-// Google Benchmark micro-benchmarks, one per pipeline stage (vertex, clip, setup, raster,
-// shade) and the whole draw, with triangles/s or pixels/s counters (docs/PERFORMANCE.md).
+// Google Benchmark micro-benchmarks, one per pipeline stage (vertex, clip, setup, bin,
+// raster, shade) and the whole draw, with triangles/s or pixels/s counters (docs/PERFORMANCE.md).
 // These measure softgl alone; `make bench` compares whole frames with Mesa.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "bench_mesh.hpp"
 #include "clip/clip.hpp"
+#include "pipeline/tile_bins.hpp"
 #include "raster/triangle_raster.hpp"
 #include "raster/triangle_setup.hpp"
 #include "softgl/draw.hpp"
@@ -99,6 +101,35 @@ void BM_TriangleSetup(benchmark::State& s) {
       benchmark::Counter(double(s.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_TriangleSetup);
+
+// Binning alone: the tiles of 1M triangles' candidate pixels (boxes of 1 to range(0) pixels
+// a side anywhere in the frame) and an entry in each of their bins, in the chunks a tiled
+// draw's first pass fills (tile_bins.hpp), on one thread.
+void BM_BinTriangles(benchmark::State& s) {
+  std::mt19937 rng(7);
+  const int side = static_cast<int>(s.range(0));
+  std::vector<PixelRect> boxes(1'000'000);
+  for (PixelRect& b : boxes) {
+    const int x = static_cast<int>(rng() % (kWidth - side)),
+              y = static_cast<int>(rng() % (kHeight - side));
+    b = {x, y, x + 1 + static_cast<int>(rng() % side), y + 1 + static_cast<int>(rng() % side)};
+  }
+  const pipeline::TileGrid grid = pipeline::TileGrid::over({0, 0, kWidth, kHeight});
+  const std::size_t chunks =
+      (boxes.size() + pipeline::kChunkPrimitives - 1) / pipeline::kChunkPrimitives;
+  pipeline::TileBins bins;
+  for (auto _ : s) {
+    bins.reset(grid, chunks);
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      bins.add(i / pipeline::kChunkPrimitives, pipeline::tiles_of_bounds(grid, boxes[i]),
+               static_cast<std::uint32_t>(i));
+    }
+    benchmark::DoNotOptimize(bins.bin(0, 0).data());
+  }
+  s.counters["triangles/s"] = benchmark::Counter(double(boxes.size()) * double(s.iterations()),
+                                                 benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BinTriangles)->Arg(4)->Arg(64)->Unit(benchmark::kMillisecond);
 
 // Coverage only: the half-space traversal of one triangle of about `range(0)` pixels.
 void BM_RasterCoverage(benchmark::State& s) {

@@ -29,10 +29,6 @@ namespace softgl::pipeline {
 
 namespace {
 
-// 4096, not 16384: the bunny's 69,666 primitives made 5 chunks, 3 for one thread and 1.25
-// for the other, and sphere_6k's 6,240 one chunk, so one thread binned them all (sphere_6k,
-// 2 threads, min frame of 4 interleaved runs: 6.08 ms with 16384, 5.69 with 4096).
-constexpr std::size_t kChunkPrimitives = 4096;
 // A bin entry with this bit names a prepared triangle of the chunk's records, else a
 // primitive (draws hold fewer than 2^31 primitives: Framebuffer and GL limits).
 constexpr std::uint32_t kRecordBit = 0x80000000u;
@@ -52,36 +48,6 @@ tbb::task_arena& arena_for(int threads) {
   return *arena;
 }
 #endif
-
-struct TileGrid {
-  PixelRect area;  // the draw's clip rect
-  int columns = 0, rows = 0;
-  PixelRect tile(int index) const {
-    const int tx = index % columns, ty = index / columns;
-    const int x0 = area.x0 + tx * kTileSize, y0 = area.y0 + ty * kTileSize;
-    return {x0, y0, std::min(x0 + kTileSize, area.x1), std::min(y0 + kTileSize, area.y1)};
-  }
-};
-
-// The tiles [tx0, tx1) x [ty0, ty1) that `p` may write. A primitive that writes nothing but
-// still goes through the stages in the serial loop (and is counted there: accepted, culled,
-// set up) gets tile 0 alone; `rejected` marks one the serial loop rejects on its outcodes.
-struct TileRange {
-  int tx0 = 0, ty0 = 0, tx1 = 1, ty1 = 1;
-  bool skipped = false;   // a vertex is not finite: no stage looks at it
-  bool rejected = false;  // trivially rejected (the text's case 2)
-};
-
-// The tiles that pixels `bounds` (inside the clip rect) fall in.
-TileRange tiles_of_bounds(const TileGrid& grid, const PixelRect& bounds) {
-  const PixelRect& a = grid.area;
-  return {(bounds.x0 - a.x0) / kTileSize,
-          (bounds.y0 - a.y0) / kTileSize,
-          (bounds.x1 - 1 - a.x0) / kTileSize + 1,
-          (bounds.y1 - 1 - a.y0) / kTileSize + 1,
-          false,
-          false};
-}
 
 TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid, std::span<const VertexCodes> codes,
                    const assembly::Primitive& p) {
@@ -186,27 +152,23 @@ void parallel_for_range(std::size_t count, std::size_t grain, int threads,
 void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
                            std::span<const VertexCodes> codes,
                            std::span<const assembly::Primitive> primitives, int threads) {
-  TileGrid grid;
-  grid.area = ctx.clip_rect;
-  grid.columns = (grid.area.x1 - grid.area.x0 + kTileSize - 1) / kTileSize;
-  grid.rows = (grid.area.y1 - grid.area.y0 + kTileSize - 1) / kTileSize;
-  const std::size_t tiles = static_cast<std::size_t>(grid.columns) * grid.rows;
+  const TileGrid grid = TileGrid::over(ctx.clip_rect);
+  const std::size_t tiles = grid.count();
   const std::size_t chunks = (primitives.size() + kChunkPrimitives - 1) / kChunkPrimitives;
 
-  // Pass 1: bins[chunk * tiles + tile] lists the chunk's primitives that may touch the tile;
+  // Pass 1: the bins (TileBins) list each chunk's primitives that may touch each tile;
   // owner[primitive] is the first of its tiles, the one that counts it. A triangle the span
   // loop draws is set up here, once (prepare_triangle), into the chunk's records, and its bin
   // entries name the record (kRecordBit) instead of the primitive.
   // Kept by the calling thread between draws, cleared with their capacity kept (named through
   // plain references: in the worker threads' lambdas a thread_local would be their own).
-  thread_local std::vector<std::vector<std::uint32_t>> kept_bins;
+  thread_local TileBins kept_bins;
   thread_local std::vector<std::uint32_t> kept_owner;
   thread_local std::vector<std::vector<PreparedTriangle>> kept_records;
-  std::vector<std::vector<std::uint32_t>>& bins = kept_bins;
+  TileBins& bins = kept_bins;
   std::vector<std::uint32_t>& owner = kept_owner;
   std::vector<std::vector<PreparedTriangle>>& records = kept_records;
-  if (bins.size() < chunks * tiles) bins.resize(chunks * tiles);
-  for (std::size_t b = 0; b < chunks * tiles; ++b) bins[b].clear();
+  bins.reset(grid, chunks);
   owner.assign(primitives.size(), UINT32_MAX);
   const bool prepare = prepares_triangles(ctx);
   if (prepare && records.size() < chunks) records.resize(chunks);
@@ -222,20 +184,13 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
         chunk_records->resize(end - begin);  // once: kept, and overwritten, by later draws
       }
       std::uint32_t prepared = 0;
-      const auto add_to_tiles = [&](const TileRange& r, std::uint32_t entry) {
-        for (int ty = r.ty0; ty < r.ty1; ++ty) {
-          for (int tx = r.tx0; tx < r.tx1; ++tx) {
-            bins[chunk * tiles + static_cast<std::size_t>(ty * grid.columns + tx)].push_back(entry);
-          }
-        }
-      };
       for (std::size_t i = begin; i < end; ++i) {
         if (chunk_records != nullptr && primitives[i].count == 3) {
           PreparedTriangle& record = (*chunk_records)[prepared];
           const Preparation p = prepare_triangle(counting, vertices, codes, primitives[i], record);
           if (p == Preparation::Finished) continue;
           if (p == Preparation::Prepared) {
-            add_to_tiles(tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
+            bins.add(chunk, tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
             continue;
           }
         }
@@ -246,7 +201,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
           continue;
         }
         owner[i] = static_cast<std::uint32_t>(r.ty0 * grid.columns + r.tx0);
-        add_to_tiles(r, static_cast<std::uint32_t>(i));
+        bins.add(chunk, r, static_cast<std::uint32_t>(i));
       }
     }
   });
@@ -277,12 +232,6 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   } else {
     ctx.target.resolve_pending_clear();
   }
-  const auto touched = [&](std::size_t tile) {
-    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
-      if (!bins[chunk * tiles + tile].empty()) return true;
-    }
-    return false;
-  };
   parallel_for_range(tiles, 1, threads, [&](std::size_t first, std::size_t last) {
     DrawStats not_counted;
     for (std::size_t tile = first; tile < last; ++tile) {
@@ -291,7 +240,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       t.tile_rect = grid.tile(static_cast<int>(tile));
       if (clear.any()) ctx.target.apply_clear(clear, t.tile_rect);
       if (!depth_tiles.empty() && depth_tiles[tile] != 0) {
-        if (!touched(tile)) continue;  // its depth stays to be cleared
+        if (!bins.touched(tile)) continue;  // its depth stays to be cleared
         PendingClear depth_clear;
         depth_clear.depth = true;
         depth_clear.depth_value = depth_value;
@@ -299,7 +248,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
         depth_tiles[tile] = 0;
       }
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
-        const std::vector<std::uint32_t>& bin = bins[chunk * tiles + tile];
+        const std::vector<std::uint32_t>& bin = bins.bin(chunk, tile);
         for (std::size_t k = 0; k < bin.size(); ++k) {
           const std::uint32_t entry = bin[k];
           if (k + kPrefetchAhead < bin.size() && (bin[k + kPrefetchAhead] & kRecordBit)) {

@@ -7,13 +7,9 @@
 
 #include "assembly/assembly.hpp"
 #include "pipeline/primitive_stages.hpp"
+#include "pipeline/tile_bins.hpp"
 
 namespace softgl::pipeline {
-
-// 128: measured against 64 (1920x1080, 2 threads) 25.7 -> 21.8 ms on the layers, the others
-// equal or better: a tile's rows are 8 blocks of 16 lanes, not 4, for the per-row and
-// per-triangle work to spread over; its colour and depth (128 KB) still fit the L2 cache.
-inline constexpr int kTileSize = 128;  // pixels a side
 
 // Draws `primitives` as the serial loop does, on up to `threads` threads, with the same pixels
 // and the same counts in ctx.stats whatever the thread count: every pixel belongs to one tile,

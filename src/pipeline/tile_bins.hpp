@@ -1,0 +1,100 @@
+#pragma once
+// The bins of a tiled draw's first pass (tiled_draw.cpp): the draw's area cut into square
+// tiles, and for each fixed-size chunk of its primitives and each tile, the entries (a
+// primitive, or a triangle set up once) that may touch the tile, in draw order. Each chunk
+// fills its own bins, so the chunks bin in parallel, and a tile reads its bins chunk by chunk.
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "softgl/rect.hpp"
+
+namespace softgl::pipeline {
+
+// 128: measured against 64 (1920x1080, 2 threads) 25.7 -> 21.8 ms on the layers, the others
+// equal or better: a tile's rows are 8 blocks of 16 lanes, not 4, for the per-row and
+// per-triangle work to spread over; its colour and depth (128 KB) still fit the L2 cache.
+inline constexpr int kTileSize = 128;  // pixels a side
+
+// 4096, not 16384: the bunny's 69,666 primitives made 5 chunks, 3 for one thread and 1.25
+// for the other, and sphere_6k's 6,240 one chunk, so one thread binned them all (sphere_6k,
+// 2 threads, min frame of 4 interleaved runs: 6.08 ms with 16384, 5.69 with 4096).
+inline constexpr std::size_t kChunkPrimitives = 4096;
+
+struct TileGrid {
+  PixelRect area;  // the draw's clip rect
+  int columns = 0, rows = 0;
+
+  static TileGrid over(const PixelRect& area) {
+    return {area, (area.x1 - area.x0 + kTileSize - 1) / kTileSize,
+            (area.y1 - area.y0 + kTileSize - 1) / kTileSize};
+  }
+  std::size_t count() const { return static_cast<std::size_t>(columns) * rows; }
+  PixelRect tile(int index) const {
+    const int tx = index % columns, ty = index / columns;
+    const int x0 = area.x0 + tx * kTileSize, y0 = area.y0 + ty * kTileSize;
+    return {x0, y0, std::min(x0 + kTileSize, area.x1), std::min(y0 + kTileSize, area.y1)};
+  }
+};
+
+// The tiles [tx0, tx1) x [ty0, ty1) that a primitive may write. One that writes nothing but
+// still goes through the stages in the serial loop (and is counted there: accepted, culled,
+// set up) gets tile 0 alone; `rejected` marks one the serial loop rejects on its outcodes.
+struct TileRange {
+  int tx0 = 0, ty0 = 0, tx1 = 1, ty1 = 1;
+  bool skipped = false;   // a vertex is not finite: no stage looks at it
+  bool rejected = false;  // trivially rejected (the text's case 2)
+};
+
+// The tiles that pixels `bounds` (inside the grid's area) fall in.
+inline TileRange tiles_of_bounds(const TileGrid& grid, const PixelRect& bounds) {
+  const PixelRect& a = grid.area;
+  return {(bounds.x0 - a.x0) / kTileSize,
+          (bounds.y0 - a.y0) / kTileSize,
+          (bounds.x1 - 1 - a.x0) / kTileSize + 1,
+          (bounds.y1 - 1 - a.y0) / kTileSize + 1,
+          false,
+          false};
+}
+
+class TileBins {
+ public:
+  // Empties the bins of `chunks` chunks over `grid`; their memory is kept for the next draw.
+  void reset(const TileGrid& grid, std::size_t chunks) {
+    grid_ = grid;
+    tiles_ = grid.count();
+    chunks_ = chunks;
+    if (bins_.size() < chunks * tiles_) bins_.resize(chunks * tiles_);
+    for (std::size_t b = 0; b < chunks * tiles_; ++b) bins_[b].clear();
+  }
+  // Appends `entry` to the chunk's bin of every tile of `r`. Calls for different chunks may
+  // run at once; for one chunk, in draw order.
+  void add(std::size_t chunk, const TileRange& r, std::uint32_t entry) {
+    for (int ty = r.ty0; ty < r.ty1; ++ty) {
+      for (int tx = r.tx0; tx < r.tx1; ++tx) {
+        bins_[chunk * tiles_ + static_cast<std::size_t>(ty * grid_.columns + tx)].push_back(entry);
+      }
+    }
+  }
+  const std::vector<std::uint32_t>& bin(std::size_t chunk, std::size_t tile) const {
+    return bins_[chunk * tiles_ + tile];
+  }
+  // Whether any chunk's entries may touch the tile.
+  bool touched(std::size_t tile) const {
+    for (std::size_t chunk = 0; chunk < chunks_; ++chunk) {
+      if (!bin(chunk, tile).empty()) return true;
+    }
+    return false;
+  }
+  const TileGrid& grid() const { return grid_; }
+  std::size_t tiles() const { return tiles_; }
+  std::size_t chunks() const { return chunks_; }
+
+ private:
+  TileGrid grid_;
+  std::size_t tiles_ = 0, chunks_ = 0;
+  std::vector<std::vector<std::uint32_t>> bins_;  // [chunk * tiles + tile]
+};
+
+}  // namespace softgl::pipeline
