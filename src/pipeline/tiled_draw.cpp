@@ -169,7 +169,10 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   std::vector<std::uint32_t>& owner = kept_owner;
   std::vector<std::vector<PreparedTriangle>>& records = kept_records;
   bins.reset(grid, chunks);
-  owner.assign(primitives.size(), UINT32_MAX);
+  // Sized, not filled: owner[i] is read only for a primitive entry of the bins, and pass 1
+  // writes it before binning the primitive (a fill was 4 MB written on one thread for 1M
+  // primitives every draw).
+  if (owner.size() < primitives.size()) owner.resize(primitives.size());
   const bool prepare = prepares_triangles(ctx);
   if (prepare && records.size() < chunks) records.resize(chunks);
   std::vector<DrawStats> chunk_stats(chunks);
