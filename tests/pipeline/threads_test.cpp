@@ -108,14 +108,8 @@ struct Result {
   DrawStats stats;
 };
 
-// `clear_colour_between`: a clear of the colour alone between the two draws, which the
-// target defers (Framebuffer::has_pending_clear) and a tiled draw writes tile by tile.
-// `threads` 0: the serial loop (DrawExecution::tiles false), the reference.
-Result render(const Scene& scene, int threads, int width, int height,
-              bool clear_colour_between = false) {
-  Result r{Framebuffer(width, height), {}};
-  r.fb.clear_color({0.1f, 0.2f, 0.3f, 1.0f});
-  r.fb.clear_depth(1.0f);
+// The draw of `scene`'s vertices (which it must outlive).
+DrawCall call_of(const Scene& scene) {
   const test::Vertices& v = scene.vertices;
   DrawCall call;
   call.primitive = scene.type;
@@ -127,6 +121,18 @@ Result render(const Scene& scene, int threads, int width, int height,
     call.vertices.texcoords = {&scene.texcoords[0].x, 2, sizeof(glm::vec2), scene.texcoords.size()};
   }
   call.vertices.vertex_count = v.positions.size();
+  return call;
+}
+
+// `clear_colour_between`: a clear of the colour alone between the two draws, which the
+// target defers (Framebuffer::has_pending_clear) and a tiled draw writes tile by tile.
+// `threads` 0: the serial loop (DrawExecution::tiles false), the reference.
+Result render(const Scene& scene, int threads, int width, int height,
+              bool clear_colour_between = false) {
+  Result r{Framebuffer(width, height), {}};
+  r.fb.clear_color({0.1f, 0.2f, 0.3f, 1.0f});
+  r.fb.clear_depth(1.0f);
+  const DrawCall call = call_of(scene);
   // Twice, so that the second draw blends and depth-tests against the first.
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 1 && clear_colour_between) {
@@ -199,19 +205,7 @@ TEST(Threads, DepthClearsLeftInUntouchedTilesAreTheSameOnEveryThreadCount) {
   const auto draw_sequence = [&](const Scene& a, const Scene& b, int threads, bool* deferred) {
     Framebuffer fb(kWidth, kHeight);
     const auto draw_scene = [&](const Scene& scene) {
-      const test::Vertices& v = scene.vertices;
-      DrawCall call;
-      call.primitive = scene.type;
-      call.state = &scene.state;
-      call.vertices.positions = {&v.positions[0].x, 4, sizeof(glm::vec4), v.positions.size()};
-      call.vertices.colors = {&v.colors[0].x, 4, sizeof(glm::vec4), v.colors.size()};
-      call.vertices.normals = {&v.normals[0].x, 3, sizeof(glm::vec3), v.normals.size()};
-      if (scene.texture != nullptr) {
-        call.vertices.texcoords = {&scene.texcoords[0].x, 2, sizeof(glm::vec2),
-                                   scene.texcoords.size()};
-      }
-      call.vertices.vertex_count = v.positions.size();
-      draw(call, fb, nullptr, DrawExecution{std::max(threads, 1), threads > 0});
+      draw(call_of(scene), fb, nullptr, DrawExecution{std::max(threads, 1), threads > 0});
     };
     fb.clear_color({0.1f, 0.2f, 0.3f, 1.0f});
     fb.clear_depth(1.0f);
