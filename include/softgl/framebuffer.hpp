@@ -62,12 +62,16 @@ class Framebuffer {
   // every pixel. Depth left pending in tiles (defer_depth_clear) stays.
   PendingClear take_pending_clear();
   // The tiles, of `tile_size` pixels from (0, 0) row by row, whose depth a tiled draw left
-  // to be cleared to *value: non-zero entries. Taken: the caller clears them, or gives them
-  // back. Empty when none are (tiles of another size are written first).
-  std::vector<std::uint8_t> take_deferred_depth_tiles(int tile_size, float* value);
-  // Records that the depth of the tiles `tiles` marks (as take_deferred_depth_tiles returns
-  // them) is still to be cleared to `value`; nothing else of the depth may be pending.
-  void defer_depth_clear(int tile_size, float value, std::vector<std::uint8_t> tiles);
+  // to be cleared to *value: their non-zero entries, swapped into `tiles` (its old contents
+  // are dropped, its memory kept for the next hand-over). Taken: the caller clears them, or
+  // gives them back. `tiles` comes back empty when none are (tiles of another size are
+  // written first).
+  void take_deferred_depth_tiles(int tile_size, float* value, std::vector<std::uint8_t>& tiles);
+  // Records that the depth of the tiles `tiles` marks (as take_deferred_depth_tiles hands
+  // them out) is still to be cleared to `value`; nothing else of the depth may be pending.
+  // Swapped in: `tiles` gets the framebuffer's spare memory back, so a draw loop allocates
+  // nothing once warm.
+  void defer_depth_clear(int tile_size, float value, std::vector<std::uint8_t>& tiles);
   // Writes `clear` to the pixels of `rect` (inside the buffer).
   void apply_clear(const PendingClear& clear, const PixelRect& rect) const;
   // Writes every pending clear. The GL layer writes the colour where OSMesa's user reads

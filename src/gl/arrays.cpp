@@ -1,7 +1,5 @@
 #include "gl/arrays.hpp"
 
-#include <type_traits>
-
 #include <algorithm>
 #include <cstdint>
 
@@ -180,12 +178,8 @@ bool direct_arrays(const Context& c, const Elements& elements, std::vector<std::
     return false;
   }
   bool in_order = range == elements.size();
-  if constexpr (!std::is_same_v<Elements, ConsecutiveElements>) {
-    if (!bounds.consecutive) {
-      for (std::size_t i = 0; in_order && i < elements.size(); ++i) {
-        in_order = elements[i] == *lo + i;
-      }
-    }
+  if (!bounds.consecutive) {  // glDrawArrays' and ordered glDrawElements' are known
+    for (std::size_t i = 0; in_order && i < elements.size(); ++i) in_order = elements[i] == *lo + i;
   }
   if (in_order) {
     indices.clear();

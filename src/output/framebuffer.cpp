@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <utility>
 
 #include "softgl/error.hpp"
 
@@ -114,30 +113,31 @@ void Framebuffer::write_pending_depth_clear() const {
     apply_clear(clear, {0, 0, width_, height_});
     return;
   }
-  std::vector<std::uint8_t> tiles;
-  tiles.swap(deferred_depth_tiles_);
   clear.depth = true;
   clear.depth_value = deferred_depth_value_;
   const int size = deferred_tile_size_, columns = (width_ + size - 1) / size;
-  for (std::size_t tile = 0; tile < tiles.size(); ++tile) {
-    if (tiles[tile] == 0) continue;
+  for (std::size_t tile = 0; tile < deferred_depth_tiles_.size(); ++tile) {
+    if (deferred_depth_tiles_[tile] == 0) continue;
     const int x0 = static_cast<int>(tile) % columns * size;
     const int y0 = static_cast<int>(tile) / columns * size;
     apply_clear(clear, {x0, y0, std::min(x0 + size, width_), std::min(y0 + size, height_)});
   }
+  deferred_depth_tiles_.clear();
 }
 
-std::vector<std::uint8_t> Framebuffer::take_deferred_depth_tiles(int tile_size, float* value) {
-  if (deferred_depth_tiles_.empty()) return {};
+void Framebuffer::take_deferred_depth_tiles(int tile_size, float* value,
+                                            std::vector<std::uint8_t>& tiles) {
+  tiles.clear();
+  if (deferred_depth_tiles_.empty()) return;
   if (tile_size != deferred_tile_size_) {
     resolve_pending_depth_clear();
-    return {};
+    return;
   }
   *value = deferred_depth_value_;
-  return std::exchange(deferred_depth_tiles_, {});
+  tiles.swap(deferred_depth_tiles_);
 }
 
-void Framebuffer::defer_depth_clear(int tile_size, float value, std::vector<std::uint8_t> tiles) {
+void Framebuffer::defer_depth_clear(int tile_size, float value, std::vector<std::uint8_t>& tiles) {
   if (tile_size <= 0 || pending_.depth || !deferred_depth_tiles_.empty()) {
     throw Error("framebuffer: a depth clear deferred over a pending one");
   }
@@ -147,7 +147,8 @@ void Framebuffer::defer_depth_clear(int tile_size, float value, std::vector<std:
     throw Error("framebuffer: deferred depth tiles do not match the buffer");
   }
   if (std::none_of(tiles.begin(), tiles.end(), [](std::uint8_t t) { return t != 0; })) return;
-  deferred_depth_tiles_ = std::move(tiles);
+  deferred_depth_tiles_.swap(tiles);
+  tiles.clear();
   deferred_tile_size_ = tile_size;
   deferred_depth_value_ = value;
 }

@@ -100,6 +100,26 @@ void prefetch_record(const PreparedTriangle& record) {
   }
 }
 
+// The growing scratch of a context (its spans and clipped vertices), lent by the thread for
+// the context's life: a tile's fresh context would otherwise grow its own in every draw
+// (sphere_6k Gouraud, one thread: about 550 allocations a frame, valgrind's heap summary).
+class ThreadScratch {
+ public:
+  explicit ThreadScratch(DrawContext& ctx) : ctx_(ctx) { swap(); }
+  ~ThreadScratch() { swap(); }
+  ThreadScratch(const ThreadScratch&) = delete;
+  ThreadScratch& operator=(const ThreadScratch&) = delete;
+
+ private:
+  void swap() {
+    thread_local std::vector<Span> spans;
+    thread_local std::vector<ClipVertex> clipped;
+    ctx_.spans.swap(spans);
+    ctx_.clipped.swap(clipped);
+  }
+  DrawContext& ctx_;
+};
+
 void dispatch(DrawContext& ctx, std::span<const ClipVertex> vertices,
               std::span<const VertexCodes> codes, const assembly::Primitive& p) {
   switch (p.count) {
@@ -218,9 +238,11 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   // A tile that no primitive touches writes the colour of the clear but leaves its depth
   // clear pending (Framebuffer::defer_depth_clear), as does one whose depth clear an
   // earlier draw left pending: depth_tiles marks the tiles whose depth is to be cleared to
-  // depth_value, in and out.
+  // depth_value, in and out (kept by the thread: it trades memory with the framebuffer).
   PendingClear clear;
-  std::vector<std::uint8_t> depth_tiles;
+  thread_local std::vector<std::uint8_t> kept_depth_tiles;
+  std::vector<std::uint8_t>& depth_tiles = kept_depth_tiles;
+  depth_tiles.clear();
   float depth_value = 1.0f;
   const bool whole_target = grid.area == PixelRect{0, 0, ctx.target.width(), ctx.target.height()};
   if (whole_target) {
@@ -230,7 +252,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       depth_value = clear.depth_value;
       clear.depth = false;
     } else {
-      depth_tiles = ctx.target.take_deferred_depth_tiles(kTileSize, &depth_value);
+      ctx.target.take_deferred_depth_tiles(kTileSize, &depth_value, depth_tiles);
     }
   } else {
     ctx.target.resolve_pending_clear();
@@ -239,17 +261,19 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
     DrawStats not_counted;
     for (std::size_t tile = first; tile < last; ++tile) {
       DrawContext t(ctx.state, ctx.target, tile_stats[tile]);
+      const ThreadScratch scratch(t);
       static_cast<DrawConstants&>(t) = ctx;  // everything the draw decided, then the tile
       t.tile_rect = grid.tile(static_cast<int>(tile));
-      if (clear.any()) ctx.target.apply_clear(clear, t.tile_rect);
-      if (!depth_tiles.empty() && depth_tiles[tile] != 0) {
-        if (!bins.touched(tile)) continue;  // its depth stays to be cleared
-        PendingClear depth_clear;
-        depth_clear.depth = true;
-        depth_clear.depth_value = depth_value;
-        ctx.target.apply_clear(depth_clear, t.tile_rect);
+      // The colour of the clear, and the depth where a primitive may need it, in one pass.
+      PendingClear tile_clear = clear;
+      const bool touched = bins.touched(tile);
+      if (touched && !depth_tiles.empty() && depth_tiles[tile] != 0) {
+        tile_clear.depth = true;
+        tile_clear.depth_value = depth_value;
         depth_tiles[tile] = 0;
       }
+      if (tile_clear.any()) ctx.target.apply_clear(tile_clear, t.tile_rect);
+      if (!touched) continue;  // nothing to draw; a pending depth stays pending
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         const std::vector<std::uint32_t>& bin = bins.bin(chunk, tile);
         for (std::size_t k = 0; k < bin.size(); ++k) {
@@ -269,7 +293,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   });
 
   if (!depth_tiles.empty()) {
-    ctx.target.defer_depth_clear(kTileSize, depth_value, std::move(depth_tiles));
+    ctx.target.defer_depth_clear(kTileSize, depth_value, depth_tiles);
   }
   for (const DrawStats& s : chunk_stats) ctx.stats += s;
   for (const DrawStats& s : tile_stats) ctx.stats += s;

@@ -165,8 +165,10 @@ TEST(Framebuffer, DeferredDepthTilesAreWrittenWhenTheDepthIsLookedAt) {
   fb.clear_depth(0.5f, PixelRect{0, 0, 5, 2});  // scissored: written now
   std::vector<std::uint8_t> tiles{0, 1, 0, 0, 0, 1};
   fb.defer_depth_clear(2, 0.75f, tiles);
+  EXPECT_TRUE(tiles.empty()) << "swapped in: the caller gets spare memory back";
   EXPECT_TRUE(fb.has_pending_clear());
   EXPECT_FALSE(fb.has_pending_color_clear());
+  tiles = {0, 0, 1, 0, 0, 0};
   EXPECT_THROW(fb.defer_depth_clear(2, 0.1f, tiles), Error) << "over a pending one";
   const Framebuffer copy = fb;
   for (int y = 0; y < 3; ++y) {
@@ -180,26 +182,34 @@ TEST(Framebuffer, DeferredDepthTilesAreWrittenWhenTheDepthIsLookedAt) {
   EXPECT_FALSE(fb.has_pending_clear());
 
   // Taken by a draw of the same tiles; another size writes them first.
-  fb.defer_depth_clear(2, 0.25f, std::vector<std::uint8_t>{1, 0, 0, 0, 0, 0});
+  tiles = {1, 0, 0, 0, 0, 0};
+  fb.defer_depth_clear(2, 0.25f, tiles);
   float value = 0.0f;
-  EXPECT_TRUE(fb.take_deferred_depth_tiles(3, &value).empty());
+  tiles = {9};
+  fb.take_deferred_depth_tiles(3, &value, tiles);
+  EXPECT_TRUE(tiles.empty());
   EXPECT_EQ(fb.depth_data()[0], 0.25f) << "written, not lost";
-  fb.defer_depth_clear(2, 0.125f, std::vector<std::uint8_t>{0, 0, 1, 0, 0, 0});
-  EXPECT_EQ(fb.take_deferred_depth_tiles(2, &value), (std::vector<std::uint8_t>{0, 0, 1, 0, 0, 0}));
+  tiles = {0, 0, 1, 0, 0, 0};
+  fb.defer_depth_clear(2, 0.125f, tiles);
+  fb.take_deferred_depth_tiles(2, &value, tiles);
+  EXPECT_EQ(tiles, (std::vector<std::uint8_t>{0, 0, 1, 0, 0, 0}));
   EXPECT_EQ(value, 0.125f);
   EXPECT_FALSE(fb.has_pending_clear());
   EXPECT_EQ(fb.depth(4, 0), 0.5f) << "taken: the taker writes them";
 
   // A whole clear covers deferred tiles, whether written or taken.
-  fb.defer_depth_clear(2, 0.125f, std::vector<std::uint8_t>{1, 1, 1, 1, 1, 1});
+  tiles.assign(6, 1);
+  fb.defer_depth_clear(2, 0.125f, tiles);
   fb.clear_depth(0.875f);
   EXPECT_EQ(fb.depth(0, 0), 0.875f);
-  fb.defer_depth_clear(2, 0.125f, std::vector<std::uint8_t>{1, 1, 1, 1, 1, 1});
+  tiles.assign(6, 1);
+  fb.defer_depth_clear(2, 0.125f, tiles);
   fb.clear_depth(0.625f);
   const PendingClear taken = fb.take_pending_clear();
   EXPECT_TRUE(taken.depth);
   EXPECT_FALSE(fb.has_pending_clear()) << "the taken clear covers the deferred tiles";
-  EXPECT_THROW(fb.defer_depth_clear(2, 0.1f, std::vector<std::uint8_t>(5, 1)), Error);
+  tiles.assign(5, 1);
+  EXPECT_THROW(fb.defer_depth_clear(2, 0.1f, tiles), Error);
 }
 
 }  // namespace
