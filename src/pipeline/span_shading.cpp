@@ -103,12 +103,27 @@ HWY_INLINE FloatVec clamp01_nan_to_zero(FloatVec v) {
 #endif
 }
 
+// Truncation toward zero of floats known to lie well inside int32's range. Highway's
+// ConvertTo also mends x86's overflow result (0x80000000 for a large positive value) with
+// four more instructions a vector, which pack_rgba8's channels in [0.5, 255.5] never need.
+HWY_INLINE hn::Vec<Int32Tag> truncate_in_range(FloatVec v) {
+#if HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
+  return hn::Vec<Int32Tag>{_mm256_cvttps_epi32(v.raw)};
+#elif HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+  return hn::Vec<Int32Tag>{_mm512_cvttps_epi32(v.raw)};
+#elif HWY_ARCH_X86 && (HWY_TARGET == HWY_SSE4 || HWY_TARGET == HWY_SSSE3)
+  return hn::Vec<Int32Tag>{_mm_cvttps_epi32(v.raw)};
+#else
+  return hn::ConvertTo(Int32Tag(), v);
+#endif
+}
+
 // pack_rgba8 of one channel: NaN -> 0, clamped to [0, 1], v * 255 + 0.5 truncated.
 HWY_INLINE hn::Vec<PixelTag> channel_bits(FloatVec v) {
   const FloatTag df;
   const FloatVec finite = clamp01_nan_to_zero(v);
   const FloatVec scaled = hn::Add(hn::Mul(finite, hn::Set(df, 255.0f)), hn::Set(df, 0.5f));
-  return hn::BitCast(PixelTag(), hn::ConvertTo(Int32Tag(), scaled));
+  return hn::BitCast(PixelTag(), truncate_in_range(scaled));
 }
 
 // (w0 v0 + w1 v1) + w2 v2 of three xyz vectors stored one after the other.
@@ -184,14 +199,15 @@ HWY_INLINE BlockConstants block_constants(const SpanState& state, const SpanTria
 
 // weights_at for lanes at `offset` = x - x0 of the weight planes (exact integers as floats),
 // with `row` the lanes' row parts (WeightPlanes::row_part): screen weights, then
-// q_k = s_k / w_k times 1 / (q_0 + q_1 + q_2).
+// q_k = s_k / w_k times 1 / (q_0 + q_1 + q_2). Flat shading reads only the screen weights
+// (for the depth): its loop computes no perspective weights, and their division.
+template <SpanShading kShading>
 HWY_INLINE void lane_weights(const BlockConstants& c, const FloatVec row[3], FloatVec offset,
                              FloatVec screen[3], FloatVec perspective[3]) {
   const FloatTag df;
-  for (int k = 0; k < 3; ++k) {
-    screen[k] = hn::Add(row[k], hn::Mul(c.dx[k], offset));
-    perspective[k] = hn::Mul(screen[k], c.inv_w[k]);
-  }
+  for (int k = 0; k < 3; ++k) screen[k] = hn::Add(row[k], hn::Mul(c.dx[k], offset));
+  if constexpr (kShading == SpanShading::Flat) return;
+  for (int k = 0; k < 3; ++k) perspective[k] = hn::Mul(screen[k], c.inv_w[k]);
   const FloatVec inv_sum =
       hn::Div(hn::Set(df, 1.0f), hn::Add(hn::Add(perspective[0], perspective[1]), perspective[2]));
   for (int k = 0; k < 3; ++k) perspective[k] = hn::Mul(perspective[k], inv_sum);
@@ -213,12 +229,13 @@ HWY_INLINE FloatVec lane_depth(const SpanState& state, const BlockConstants& c,
 #endif
 }
 
-// The packed RGBA8 colour of the lanes.
+// The packed RGBA8 colour of the lanes, shaded as kShading (the triangle's `shading`).
+template <SpanShading kShading>
 HWY_INLINE hn::Vec<PixelTag> lane_color(const SpanState& state, const SpanTriangle& t,
                                         const BlockConstants& c, const FloatVec perspective[3]) {
   const PixelTag du;
-  if (t.shading == SpanShading::Phong) return phong_color(state, t, perspective);
-  if (t.shading == SpanShading::Flat) return c.flat_color;
+  if constexpr (kShading == SpanShading::Phong) return phong_color(state, t, perspective);
+  if constexpr (kShading == SpanShading::Flat) return c.flat_color;
   hn::Vec<PixelTag> packed = hn::Zero(du);
   for (int ch = 0; ch < 4; ++ch) {
     // interpolate: (p0 c0 + p1 c1) + p2 c2
@@ -234,6 +251,7 @@ HWY_INLINE hn::Vec<PixelTag> lane_color(const SpanState& state, const SpanTriang
 // shaded and written. `row` holds the weights' row parts (WeightPlanes::row_part) of y;
 // `whole_block`: the block lies in the writable columns (SpanTarget). Returns how many lanes
 // passed the depth test.
+template <SpanShading kShading>
 HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t,
                                    const BlockConstants& c, const FloatVec row[3], int x,
                                    FloatMask covered, bool whole_block, std::uint32_t* color_row,
@@ -241,8 +259,8 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
   const FloatTag df;
   const PixelTag du;
   FloatVec screen[3], perspective[3];
-  lane_weights(c, row, hn::Add(hn::Set(df, static_cast<float>(x - t.weights.x0)), c.lane), screen,
-               perspective);
+  lane_weights<kShading>(c, row, hn::Add(hn::Set(df, static_cast<float>(x - t.weights.x0)), c.lane),
+                         screen, perspective);
   FloatMask pass = covered;
   if (state.depth_test) {
     const FloatVec quantised = lane_depth(state, c, screen);
@@ -257,8 +275,8 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
   }
   // Hidden blocks skip Phong's lighting; for flat and Gouraud the branch costs more than the
   // shading it would skip.
-  if (t.shading == SpanShading::Phong && hn::AllFalse(df, pass)) return 0;
-  hn::Vec<PixelTag> packed = lane_color(state, t, c, perspective);
+  if (kShading == SpanShading::Phong && hn::AllFalse(df, pass)) return 0;
+  hn::Vec<PixelTag> packed = lane_color<kShading>(state, t, c, perspective);
   const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
   // A whole block is read, blended and written whole, as its depth is: AVX2's masked store
   // (vpmaskmovd) is slow on AMD (layers flat, 2 threads: 49.8 -> 27.7 ms, min of 6 runs).
@@ -392,6 +410,7 @@ HWY_INLINE std::size_t compress_lanes(D d, hn::Vec<D> v, hn::Mask<D> mask, hn::T
   }
 }
 
+template <SpanShading kShading>
 HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t,
                                    const BlockConstants& c, const StampConstants& stamp, int x,
                                    int y, FloatMask covered, const SpanTarget& target,
@@ -406,8 +425,9 @@ HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t
     row[k] = hn::Add(hn::Set(df, t.weights.base[k]), hn::Mul(hn::Set(df, t.weights.dy[k]), lane_y));
   }
   FloatVec screen[3], perspective[3];
-  lane_weights(c, row, hn::ConvertTo(df, hn::Add(hn::Set(di, x - t.weights.x0), stamp.column)),
-               screen, perspective);
+  lane_weights<kShading>(c, row,
+                         hn::ConvertTo(df, hn::Add(hn::Set(di, x - t.weights.x0), stamp.column)),
+                         screen, perspective);
   FloatMask pass = covered;
   if (state.depth_test) {
     const FloatVec quantised = lane_depth(state, c, screen);
@@ -418,7 +438,7 @@ HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t
     }
   }
   if (hn::AllFalse(df, pass)) return 0;
-  if (queue != nullptr) {  // Phong: lit later, a whole vector at a time (PhongQueue)
+  if constexpr (kShading == SpanShading::Phong) {  // lit later, a vector at a time (PhongQueue)
     const hn::Vec<Int32Tag> row_length =
         hn::Set(di, static_cast<std::int32_t>(target.color_row_length));
     const hn::Vec<Int32Tag> pixel = hn::Add(
@@ -433,7 +453,7 @@ HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t
                                    queue->pixel + queue->count);
     return hn::CountTrue(df, pass);
   }
-  hn::Vec<PixelTag> packed = lane_color(state, t, c, perspective);
+  hn::Vec<PixelTag> packed = lane_color<kShading>(state, t, c, perspective);
   const hn::Vec<PixelTag> old = load_stamp(du, color, target.color_row_length);
   if (state.write_mask != 0xFFFFFFFFu) {
     packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
@@ -449,8 +469,11 @@ HWY_INLINE int block_start(int x, std::size_t lanes) {
   return x - (x & (static_cast<int>(lanes) - 1));
 }
 
-std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Span* spans,
-                         std::size_t count, const SpanTarget& target) {
+// ShadeSpans for a triangle shaded as kShading.
+template <SpanShading kShading>
+HWY_INLINE std::uint64_t shade_spans_as(const SpanState& state, const SpanTriangle& t,
+                                        const Span* spans, std::size_t count,
+                                        const SpanTarget& target) {
   const FloatTag df;
   const std::size_t lanes = hn::Lanes(df);
   const BlockConstants c = block_constants(state, t);
@@ -470,15 +493,32 @@ std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Sp
                      hn::FirstN(df, static_cast<std::size_t>(span.x_end - x)));
       const bool whole_block =
           x >= target.writable_x0 && x + static_cast<int>(lanes) <= target.writable_x1;
-      passed += shade_block(state, t, c, row, x, covered, whole_block, color_row, depth_row);
+      passed +=
+          shade_block<kShading>(state, t, c, row, x, covered, whole_block, color_row, depth_row);
     }
   }
   return passed;
 }
 
-std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
-                                 const SmallTriangleEdges& e, const SpanTarget& target,
-                                 std::uint64_t* fragments) {
+std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Span* spans,
+                         std::size_t count, const SpanTarget& target) {
+  switch (t.shading) {  // one loop for each shading: no shading branch in its blocks
+    case SpanShading::Flat:
+      return shade_spans_as<SpanShading::Flat>(state, t, spans, count, target);
+    case SpanShading::Gouraud:
+      return shade_spans_as<SpanShading::Gouraud>(state, t, spans, count, target);
+    case SpanShading::Phong:
+      break;
+  }
+  return shade_spans_as<SpanShading::Phong>(state, t, spans, count, target);
+}
+
+// ShadeSmallTriangle for a triangle shaded as kShading.
+template <SpanShading kShading>
+HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const SpanTriangle& t,
+                                                 const SmallTriangleEdges& e,
+                                                 const SpanTarget& target,
+                                                 std::uint64_t* fragments) {
   const FloatTag df;
   const Int32Tag di;
   const std::size_t lanes = hn::Lanes(df);
@@ -499,7 +539,7 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
       e.y0 >= target.writable_y0 && stamps_y1 <= target.writable_y1) {
     const StampConstants stamp = stamp_constants();
     PhongQueue phong_queue;
-    PhongQueue* queue = t.shading == SpanShading::Phong ? &phong_queue : nullptr;
+    PhongQueue* queue = kShading == SpanShading::Phong ? &phong_queue : nullptr;
     hn::Vec<Int32Tag> step_y[3];
     for (int i = 0; i < 3; ++i) step_y[i] = hn::Set(di, e.step_y[i]);
     for (int y = e.y0; y < e.y1; y += stamp_rows) {
@@ -519,7 +559,7 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
             hn::RebindMask(df, hn::And(any_negative > hn::Set(di, -1), in_box));
         if (hn::AllFalse(df, covered)) continue;
         generated += hn::CountTrue(df, covered);
-        passed += shade_stamp(
+        passed += shade_stamp<kShading>(
             state, t, c, stamp, x, y, covered, target,
             target.color + static_cast<std::size_t>(y) * target.color_row_length + x,
             target.depth + static_cast<std::size_t>(y) * target.depth_row_length + x, queue);
@@ -558,12 +598,27 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
       generated += hn::CountTrue(df, covered);
       const bool whole_block =
           x >= target.writable_x0 && x + static_cast<int>(lanes) <= target.writable_x1;
-      passed += shade_block(state, t, c, row, x, covered, whole_block, color_row, depth_row);
+      passed +=
+          shade_block<kShading>(state, t, c, row, x, covered, whole_block, color_row, depth_row);
     }
     for (int i = 0; i < 3; ++i) row_edge[i] += e.step_y[i];
   }
   *fragments = generated;
   return passed;
+}
+
+std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
+                                 const SmallTriangleEdges& e, const SpanTarget& target,
+                                 std::uint64_t* fragments) {
+  switch (t.shading) {
+    case SpanShading::Flat:
+      return shade_small_triangle_as<SpanShading::Flat>(state, t, e, target, fragments);
+    case SpanShading::Gouraud:
+      return shade_small_triangle_as<SpanShading::Gouraud>(state, t, e, target, fragments);
+    case SpanShading::Phong:
+      break;
+  }
+  return shade_small_triangle_as<SpanShading::Phong>(state, t, e, target, fragments);
 }
 
 }  // namespace softgl::pipeline::HWY_NAMESPACE
