@@ -5,6 +5,15 @@
 
 namespace softgl::depth {
 
+// The depth above which quantising to the buffer's 2^bits - 1 steps (depth_passes in
+// pipeline/draw_context.hpp) gives back the very float it was given. For 24 bits the floats of
+// (0.5, 1] lie 2^-24 apart, a hair closer than the steps k / (2^24 - 1), and each rounds to a
+// step that rounds back to it (DepthQuantisation checks every one; 0.5 itself does not);
+// floats are finer than the steps everywhere else, and for fewer bits everywhere: 1, none.
+constexpr float depth_quantisation_identity_above(int depth_bits) {
+  return depth_bits == 24 ? 0.5f : 1.0f;
+}
+
 inline bool depth_test_passes(DepthFunc func, float incoming, float stored) {
   switch (func) {
     case DepthFunc::Never:

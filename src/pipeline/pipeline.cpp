@@ -161,8 +161,14 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
       shade::make_lighting_constants(state.light, buffers.phong)) {
     ctx.phong = &buffers.phong;  // Phong lighting per pixel in the span loop
   }
-  ctx.span_state = {state.depth_test, state.depth_write, state.depth_func, ctx.depth_steps,
-                    ctx.depth_step,   ctx.write_mask,    ctx.phong};
+  ctx.span_state = {state.depth_test,
+                    state.depth_write,
+                    state.depth_func,
+                    ctx.depth_steps,
+                    ctx.depth_step,
+                    depth::depth_quantisation_identity_above(std::clamp(state.depth_bits, 1, 24)),
+                    ctx.write_mask,
+                    ctx.phong};
 
   // Vertex processing: every vertex the draw can reference, once, and in the same pass its
   // outcodes (the text's Cohen-Sutherland codes, slide 8, in 3D) and, inside the guard band,

@@ -221,6 +221,9 @@ HWY_INLINE FloatVec lane_depth(const SpanState& state, const BlockConstants& c,
   FloatVec z = hn::Add(c.z0, hn::Mul(screen[1], c.dz1));
   z = hn::Add(hn::Add(z, hn::Mul(screen[2], c.dz2)), c.depth_offset);
   const FloatVec clamped = clamp01_nan_to_zero(z);
+  // Depths that quantise to themselves skip the conversions to double and back: with a
+  // perspective projection most of the visible depths of a 24-bit buffer lie above 0.5.
+  if (hn::AllTrue(df, clamped > hn::Set(df, state.depth_identity_above))) return clamped;
 #if HWY_TARGET == HWY_SCALAR
   return quantise_depth(df, clamped, state);
 #else

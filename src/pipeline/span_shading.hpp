@@ -47,6 +47,8 @@ struct SpanState {
   DepthFunc depth_func = DepthFunc::Less;
   double depth_steps = 16777215.0;  // 2^depth_bits - 1
   double depth_step = 1.0 / 16777215.0;
+  // Above it the quantisation leaves depths as they are (depth_quantisation_identity_above).
+  float depth_identity_above = 0.5f;
   std::uint32_t write_mask = 0xFFFFFFFFu;
   // Phong: the lighting (per-pixel lighting in the loop covers the state LightingConstants
   // covers); one for the draw, not a copy of the pointer in each triangle's record.

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "depth/depth_test.hpp"
+
 namespace softgl {
 namespace {
 
@@ -21,6 +23,32 @@ TEST(DepthQuantisation, MultiplyingByTheReciprocalRoundsLikeDividingForEveryStep
     }
     EXPECT_EQ(different, 0u) << bits << " bits";
   }
+}
+
+// depth_passes' quantisation of a clamped depth (pipeline/draw_context.hpp).
+float quantised(float z, double steps) {
+  constexpr double kRound = 4503599627370496.0;  // 2^52
+  const double k = (static_cast<double>(z) * steps + kRound) - kRound;
+  return static_cast<float>(k * (1.0 / steps));
+}
+
+// The span loop returns depths above depth_quantisation_identity_above unquantised: every
+// float above it must quantise to itself, for every depth size.
+TEST(DepthQuantisation, DepthsAboveTheIdentityBoundQuantiseToThemselves) {
+  for (int bits = 1; bits <= 24; ++bits) {
+    const double steps = std::ldexp(1.0, bits) - 1.0;
+    const float bound = depth::depth_quantisation_identity_above(bits);
+    std::uint64_t changed = 0, checked = 0;
+    for (float z = 1.0f; z > bound; z = std::nextafter(z, 0.0f), ++checked) {
+      changed += quantised(z, steps) != z;
+    }
+    EXPECT_EQ(changed, 0u) << bits << " bits";
+    if (bits == 24) {
+      EXPECT_EQ(checked, std::uint64_t{1} << 23);  // all of (0.5, 1]
+    }
+  }
+  // The bound is the lowest there is: 0.5 itself moves to the step above it.
+  EXPECT_NE(quantised(0.5f, std::ldexp(1.0, 24) - 1.0), 0.5f);
 }
 
 }  // namespace
