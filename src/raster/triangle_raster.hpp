@@ -57,62 +57,69 @@ void for_each_covered_pixel(const TriangleSetup& t, const PixelRect& region, Vis
   }
 }
 
-// The first k in [0, last + 1] with row + step k >= 0, for step > 0 (last + 1: none). The
-// quotient is estimated in double (a multiply; an integer division per edge and row cost more
-// than the rest of a small triangle's setup) and corrected exactly: once clamped to the row,
-// the estimate is off by at most one.
-inline std::int64_t first_inside(std::int64_t row, std::int64_t step, double inv_step,
-                                 std::int64_t last) {
-  const double estimate = std::ceil(-static_cast<double>(row) * inv_step);
-  std::int64_t k =
-      static_cast<std::int64_t>(std::clamp(estimate, 0.0, static_cast<double>(last + 1)));
-  while (k > 0 && row + step * (k - 1) >= 0) --k;
-  while (k <= last && row + step * k < 0) ++k;
-  return k;
-}
+// floor(E / s) of one edge's biased value E on the current row, for s = |step_x| > 0, with
+// its remainder E - s floor(E / s) in [0, s), carried from row to row in exact integers: E
+// grows by step_y = s D + M (0 <= M < s) a row, so the quotient grows by D, and by one more
+// where the remainder passes s (the error term of the text's incremental line and edge
+// walks, here on the column where an edge crosses the row). Two divisions a triangle and
+// tile instead of a quotient estimated and corrected on every row.
+struct RowQuotient {
+  std::int64_t quotient = 0, remainder = 0, divisor = 1, step_quotient = 0, step_remainder = 0;
 
-// The last k in [-1, last] with row + step k >= 0, for step < 0 (-1: none).
-inline std::int64_t last_inside(std::int64_t row, std::int64_t step, double inv_step,
-                                std::int64_t last) {
-  const double estimate = std::floor(-static_cast<double>(row) * inv_step);
-  std::int64_t k = static_cast<std::int64_t>(std::clamp(estimate, -1.0, static_cast<double>(last)));
-  while (k < last && row + step * (k + 1) >= 0) ++k;
-  while (k >= 0 && row + step * k < 0) --k;
-  return k;
-}
+  RowQuotient() = default;
+  RowQuotient(std::int64_t row, std::int64_t step_x, std::int64_t step_y)
+      : divisor(step_x > 0 ? step_x : -step_x) {
+    if (step_x == 0) return;  // bounds no column (for_each_covered_span tests the row)
+    quotient = floor_div(row, divisor);
+    remainder = row - quotient * divisor;
+    step_quotient = floor_div(step_y, divisor);
+    step_remainder = step_y - step_quotient * divisor;
+  }
+  void next_row() {
+    // The carry without a branch (compilers make one of `if (remainder >= divisor)`, and
+    // the carries of an edge follow its slope, which no predictor learns): `keep` is -1 where
+    // the remainder stays below the divisor, 0 where it passes it.
+    const std::int64_t over = remainder + step_remainder - divisor;
+    const std::int64_t keep = over >> 63;
+    remainder = over + (divisor & keep);
+    quotient += step_quotient + 1 + keep;
+  }
+};
 
 // Calls span(y, x_begin, x_end) for every row of `t` inside `region` with covered pixels,
 // bottom to top: exactly the pixels for_each_covered_pixel visits (tested), found per row in
 // integer arithmetic instead of per pixel. A triangle is convex, so the centres of a row that
-// pass all three edge tests form one run: each edge E(x) = E(x0) + step (x - x0) bounds it
-// on one side (step > 0: from the left, step < 0: from the right) or not at all (step = 0).
+// pass all three edge tests form one run: each edge E(k) = E(0) + step k (k columns from the
+// region's first) bounds it on one side or not at all. With q = floor(E(0) / |step|):
+// step > 0 admits k >= ceil(-E(0) / step) = -q, step < 0 admits k <= q, step = 0 every k
+// or none.
 template <class Span>
 void for_each_covered_span(const TriangleSetup& t, const PixelRect& region, Span&& span) {
   const PixelRect r = intersect(t.bounds, region);
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
   EdgeWalk walk(t, r);
-  const std::int64_t* row = walk.row;
-  const std::int64_t* step_x = walk.step_x;
-  double inv_step_x[3];
+  // The edges sorted once by the side they bound: no branch on it per row. A triangle has at
+  // most two of either kind; the missing ones bound nothing (a quotient of 2^62 that stays).
+  RowQuotient left[2], right[2];
+  for (RowQuotient* q : {&left[0], &left[1], &right[0], &right[1]}) q->quotient = 1ll << 62;
+  int lefts = 0, rights = 0, along = -1;  // `along`: an edge with step_x 0, if any
   for (int i = 0; i < 3; ++i) {
-    inv_step_x[i] = step_x[i] != 0 ? 1.0 / static_cast<double>(step_x[i]) : 0.0;
+    const RowQuotient crossing(walk.row[i], walk.step_x[i], walk.step_y[i]);
+    if (walk.step_x[i] > 0) left[lefts++] = crossing;
+    if (walk.step_x[i] < 0) right[rights++] = crossing;
+    if (walk.step_x[i] == 0) along = i;
   }
   const std::int64_t last = r.x1 - 1 - r.x0;  // the last column, counted from r.x0
   for (int y = r.y0; y < r.y1; ++y) {
-    std::int64_t first = 0, final = last;  // the run [first, final], from r.x0
-    for (int i = 0; i < 3 && first <= final; ++i) {
-      if (step_x[i] > 0) {
-        first = std::max(first, first_inside(row[i], step_x[i], inv_step_x[i], last));
-      } else if (step_x[i] < 0) {
-        final = std::min(final, last_inside(row[i], step_x[i], inv_step_x[i], last));
-      } else if (row[i] < 0) {
-        final = -1;  // an edge along the row with the row outside it
-      }
-    }
+    // The run [first, final], from r.x0.
+    const std::int64_t first = std::max({std::int64_t{0}, -left[0].quotient, -left[1].quotient});
+    std::int64_t final = std::min({last, right[0].quotient, right[1].quotient});
+    if (along >= 0 && walk.row[along] < 0) final = -1;  // an edge along the row, row outside
     if (first <= final) {
       span(y, r.x0 + static_cast<int>(first), r.x0 + static_cast<int>(final) + 1);
     }
     walk.next_row();
+    left[0].next_row(), left[1].next_row(), right[0].next_row(), right[1].next_row();
   }
 }
 

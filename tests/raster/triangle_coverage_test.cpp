@@ -186,19 +186,24 @@ namespace {
 
 // The row runs of for_each_covered_span are exactly the pixels of for_each_covered_pixel:
 // random triangles of every size (slivers, huge ones reaching far beyond the region, ones on
-// pixel centres where the tie rule decides), inside random regions (tiles) that cut them.
+// pixel centres where the tie rule decides, ones reaching the setup's coordinate limit), inside
+// random regions (tiles) that cut them.
 TEST(TriangleCoverage, SpansAreExactlyThePixelsTheEdgeTestsCover) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> small(0.0f, 24.0f), huge(-3000.0f, 3000.0f);
+  // Up to half of kMaxWindowCoordinate: edge values near 2^60, steps near 2^37, where the
+  // row-to-row quotients of the runs must stay exact.
+  std::uniform_real_distribution<float> extreme(-1048576.0f, 1048576.0f);
   std::uniform_int_distribution<int> corner(-8, 30), on_centre(0, 20);
   int compared = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
+  for (int trial = 0; trial < 4000; ++trial) {
     WindowVertex v[3];
     for (auto& p : v) {
-      const int kind = trial % 3;
+      const int kind = trial % 4;
       if (kind == 0) p = at(small(rng), small(rng));
       if (kind == 1) p = at(huge(rng), huge(rng));
       if (kind == 2) p = at(on_centre(rng) + 0.5f, on_centre(rng) + 0.5f);
+      if (kind == 3) p = at(extreme(rng), extreme(rng));
     }
     const int x0 = corner(rng), y0 = corner(rng);
     const PixelRect region{x0, y0, x0 + 1 + on_centre(rng), y0 + 1 + on_centre(rng)};
