@@ -140,34 +140,40 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
   const FloatMask windowed =
       hn::And(hn::And(valid, placed), hn::RebindMask(df, hn::Eq(guard, hn::Zero(di))));
 
-  HWY_ALIGN float window_rows[4][kMaxLanes];
-  HWY_ALIGN std::int32_t code_rows[4][kMaxLanes];
-  hn::Store(x, df, window_rows[0]);
-  hn::Store(y, df, window_rows[1]);
-  hn::Store(z, df, window_rows[2]);
-  hn::Store(inv_w, df, window_rows[3]);
-  hn::Store(view, di, code_rows[0]);
-  hn::Store(guard, di, code_rows[1]);
-  hn::Store(hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Set(di, 1)), di, code_rows[2]);
-  hn::Store(hn::IfThenElseZero(hn::RebindMask(di, windowed), hn::Set(di, 1)), di, code_rows[3]);
+  // Each vertex's codes as one 32-bit word in VertexCodes' byte order (view volume, guard
+  // band, user planes, valid; `windowed` its fifth byte), and its window x, y, z and 1 / w
+  // interleaved: a few whole copies a vertex instead of a scalar store a field.
+  static_assert(offsetof(clip::VertexCodes, view_volume) == 0 &&
+                offsetof(clip::VertexCodes, guard_band) == 1 &&
+                offsetof(clip::VertexCodes, user) == 2 && offsetof(clip::VertexCodes, valid) == 3 &&
+                offsetof(clip::VertexCodes, windowed) == 4 && sizeof(bool) == 1);
+  static_assert(offsetof(WindowVertex, z) == 8 && offsetof(WindowVertex, inv_w) == 12 &&
+                offsetof(WindowVertex, eye_normal) ==
+                    offsetof(WindowVertex, eye_position) + sizeof(glm::vec3) &&
+                offsetof(Varyings, eye_normal) ==
+                    offsetof(Varyings, eye_position) + sizeof(glm::vec3));
+  const Int32Vec packed_codes =
+      hn::Or(hn::Or(view, hn::ShiftLeft<8>(guard)),
+             hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Set(di, 1 << 24)));
+  HWY_ALIGN std::int32_t code_words[kMaxLanes], windowed_lanes[kMaxLanes];
+  HWY_ALIGN float window_xyzw[4 * kMaxLanes];
+  hn::Store(packed_codes, di, code_words);
+  hn::Store(hn::IfThenElseZero(hn::RebindMask(di, windowed), hn::Set(di, 1)), di, windowed_lanes);
+  hn::StoreInterleaved4(x, y, z, inv_w, df, window_xyzw);
   for (std::size_t i = 0; i < n; ++i) {
     clip::VertexCodes& code = screen.codes[first + i];
-    code.view_volume = static_cast<clip::Outcode>(code_rows[0][i]);
-    code.guard_band = static_cast<clip::Outcode>(code_rows[1][i]);
-    code.user = m.planes.user_enabled != 0
-                    ? clip::compute_user_outcode(out[first + i].clip, m.planes)
-                    : clip::UserOutcode{0};
-    code.valid = code_rows[2][i] != 0;
-    code.windowed = code_rows[3][i] != 0;
+    std::memcpy(static_cast<void*>(&code), code_words + i, 4);
+    code.windowed = windowed_lanes[i] != 0;
+    if (m.planes.user_enabled != 0) {
+      code.user = clip::compute_user_outcode(out[first + i].clip, m.planes);
+    }
     WindowVertex& w = screen.window[first + i];
-    w.xy = {window_rows[0][i], window_rows[1][i]};
-    w.z = window_rows[2][i];
-    w.inv_w = window_rows[3][i];
+    std::memcpy(static_cast<void*>(&w.xy), window_xyzw + 4 * i, 4 * sizeof(float));  // xy z 1/w
     const Varyings& varyings = out[first + i].varyings;  // just written: in the cache
     w.varyings = &varyings;
     w.front_color = varyings.front_color;
-    w.eye_position = varyings.eye_position;
-    w.eye_normal = varyings.eye_normal;
+    std::memcpy(static_cast<void*>(&w.eye_position), &varyings.eye_position,
+                2 * sizeof(glm::vec3));  // and eye_normal
   }
 }
 
