@@ -94,15 +94,10 @@ inline void write_color(DrawContext& ctx, std::size_t index, glm::vec4 color) {
   pixel = (pixel & ~ctx.write_mask) | (pack_rgba8(color) & ctx.write_mask);
 }
 
-// The depth stage for one fragment at `index` in the depth buffer (Framebuffer::depth_index).
-// Depths are quantised to the buffer's depth_bits (default 24) before the test, as a
-// fixed-point depth buffer stores them (llvmpipe's): depths closer than one step compare
-// equal, which is what makes GL_LESS reject a coplanar second pass.
-inline bool depth_passes(DrawContext& ctx, std::size_t index, float z) {
-  if (!ctx.state.depth_test) {  // no test, no write (depth::depth_stage): nothing to quantise
-    ++ctx.stats.fragments_passed_depth;
-    return true;
-  }
+// A depth clamped to [0, 1] and quantised to the buffer's depth_bits (default 24), as a
+// fixed-point depth buffer stores it (llvmpipe's): depths closer than one step compare equal,
+// which is what makes GL_LESS reject a coplanar second pass.
+inline float quantised_depth(const DrawConstants& ctx, float z) {
   z = std::fmin(1.0f, std::fmax(0.0f, z));
   // Round to the nearest step, ties to even, as nearbyint would, without the library call:
   // for 0 <= v < 2^52, (v + 2^52) - 2^52 is v rounded to an integer in double arithmetic.
@@ -111,7 +106,17 @@ inline bool depth_passes(DrawContext& ctx, std::size_t index, float z) {
   // steps * (1 / depth_steps) rounds to the same float as steps / depth_steps for every step
   // of every depth size 1..24 bits (tested exhaustively: DepthQuantisation), and a multiply
   // is several times cheaper than a division.
-  z = static_cast<float>(steps * ctx.depth_step);
+  return static_cast<float>(steps * ctx.depth_step);
+}
+
+// The depth stage for one fragment at `index` in the depth buffer (Framebuffer::depth_index):
+// the depth quantised before the test.
+inline bool depth_passes(DrawContext& ctx, std::size_t index, float z) {
+  if (!ctx.state.depth_test) {  // no test, no write (depth::depth_stage): nothing to quantise
+    ++ctx.stats.fragments_passed_depth;
+    return true;
+  }
+  z = quantised_depth(ctx, z);
   if (!depth::depth_stage(ctx.state, z, ctx.target.depth_data()[index])) return false;
   ++ctx.stats.fragments_passed_depth;
   return true;

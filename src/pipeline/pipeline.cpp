@@ -216,8 +216,8 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   // deferred clear written tile by tile. Measured against the serial loop on one thread
   // (frame_bench 1920x1080 Gouraud, min of 4 interleaved runs): sphere_1m 121.8 -> 83.6 ms,
   // tiny_1m 215.6 -> 205.1, layers 97.8 -> 91.7, bunny and sphere_6k equal. (Bin entries hold
-  // 31-bit primitive numbers: larger draws take the serial loop.)
-  if (tiles && primitives.size() < (std::size_t{1} << 31)) {
+  // 30-bit primitive numbers: larger draws take the serial loop.)
+  if (tiles && primitives.size() < pipeline::kMaxTiledPrimitives) {
     pipeline::draw_primitives_tiled(ctx, vertices, codes, primitives, threads);
     if (stats_out) *stats_out = stats;
     return;

@@ -46,22 +46,49 @@ struct PreparedTriangle {
 };
 static_assert(sizeof(PreparedTriangle) <= 224, "a prepared triangle in 3.5 cache lines");
 
+// One fragment of a tiny flat or Gouraud triangle, shaded while the triangle is prepared
+// (prepare_triangle): its pixel, its quantised depth and its packed colour, all that is left
+// for its tile is the depth test and the write (draw_prepared_fragment). A triangle of about
+// a pixel takes one such 16-byte record instead of a PreparedTriangle, and its tile no
+// setup of the loop's edges, stamps or blocks.
+struct PreparedFragment {
+  std::int32_t x = 0, y = 0;
+  float depth = 0.0f;
+  std::uint32_t color = 0;
+};
+// A triangle settles its fragments so when its candidate pixels are at most this many.
+inline constexpr int kMaxPreparedFragments = 4;
+
 // Whether the draw's triangles can be prepared: the half-space rasterizer, the span loop's
 // shading, filled polygons, no culled faces shown.
 bool prepares_triangles(const DrawContext& ctx);
 
 enum class Preparation {
-  Prepared,  // `out` holds the triangle: draw_prepared_triangle in each tile of its bounds
-  Finished,  // nothing to draw (invalid, rejected, culled, degenerate, off the target)
-  General,   // it needs clipping: draw_triangle in each tile, nothing counted yet
+  Prepared,   // `out` holds the triangle: draw_prepared_triangle in each tile of its bounds
+  Finished,   // nothing to draw (invalid, rejected, culled, degenerate, off the target)
+  General,    // it needs clipping: draw_triangle in each tile, nothing counted yet
+  Fragments,  // tiny and covering pixels: `fragments` holds them (draw_prepared_fragment)
 };
 
-// draw_triangle up to the span loop, with the same counts into ctx.primitive_stats.
+// The fragments of a tiny triangle (Preparation::Fragments), in the order the loop visits
+// them.
+struct TinyFragments {
+  PreparedFragment fragment[kMaxPreparedFragments];
+  int count = 0;
+};
+
+// draw_triangle up to the span loop, with the same counts into ctx.primitive_stats. With
+// `fragments`, a flat or Gouraud triangle of at most kMaxPreparedFragments candidate pixels
+// is shaded here into it instead of prepared.
 Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
                              std::span<const VertexCodes> codes,
-                             const assembly::Primitive& primitive, PreparedTriangle& out);
+                             const assembly::Primitive& primitive, PreparedTriangle& out,
+                             TinyFragments* fragments = nullptr);
 // The prepared triangle's pixels inside ctx.tile_rect.
 void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle);
+// The prepared fragment's depth test and writes, as the span loop makes them (its pixel lies
+// in ctx.tile_rect).
+void draw_prepared_fragment(DrawContext& ctx, const PreparedFragment& fragment);
 // `back_facing`: the line or point is an edge or vertex of a back-facing polygon drawn with
 // glPolygonMode(GL_LINE / GL_POINT), and takes the back colours of two-sided lighting.
 void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,

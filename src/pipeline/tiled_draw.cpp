@@ -29,9 +29,12 @@ namespace softgl::pipeline {
 
 namespace {
 
-// A bin entry with this bit names a prepared triangle of the chunk's records, else a
-// primitive (draws hold fewer than 2^31 primitives: Framebuffer and GL limits).
+// A bin entry with this bit names a prepared triangle of the chunk's records, with the next
+// one a prepared fragment of the chunk's fragments, else a primitive (tiled draws hold fewer
+// than 2^30 primitives: kMaxTiledPrimitives).
 constexpr std::uint32_t kRecordBit = 0x80000000u;
+constexpr std::uint32_t kFragmentBit = 0x40000000u;
+static_assert(kMaxTiledPrimitives <= kFragmentBit);
 
 #if !SOFTGL_PARALLEL_STD_THREAD
 // One arena per thread count, made once: creating worker threads per draw would cost more
@@ -185,9 +188,11 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   thread_local TileBins kept_bins;
   thread_local std::vector<std::uint32_t> kept_owner;
   thread_local std::vector<std::vector<PreparedTriangle>> kept_records;
+  thread_local std::vector<std::vector<PreparedFragment>> kept_fragments;
   TileBins& bins = kept_bins;
   std::vector<std::uint32_t>& owner = kept_owner;
   std::vector<std::vector<PreparedTriangle>>& records = kept_records;
+  std::vector<std::vector<PreparedFragment>>& fragments = kept_fragments;
   bins.reset(grid, chunks);
   // Sized, not filled: owner[i] is read only for a primitive entry of the bins, and pass 1
   // writes it before binning the primitive (a fill was 4 MB written on one thread for 1M
@@ -195,6 +200,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   if (owner.size() < primitives.size()) owner.resize(primitives.size());
   const bool prepare = prepares_triangles(ctx);
   if (prepare && records.size() < chunks) records.resize(chunks);
+  if (prepare && fragments.size() < chunks) fragments.resize(chunks);
   std::vector<DrawStats> chunk_stats(chunks);
   parallel_for_range(chunks, 1, threads, [&](std::size_t first, std::size_t last) {
     for (std::size_t chunk = first; chunk < last; ++chunk) {
@@ -206,14 +212,28 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       if (chunk_records != nullptr && chunk_records->size() < end - begin) {
         chunk_records->resize(end - begin);  // once: kept, and overwritten, by later draws
       }
+      std::vector<PreparedFragment>* chunk_fragments = prepare ? &fragments[chunk] : nullptr;
+      if (chunk_fragments != nullptr) chunk_fragments->clear();  // its capacity kept
       std::uint32_t prepared = 0;
+      TinyFragments tiny;
       for (std::size_t i = begin; i < end; ++i) {
         if (chunk_records != nullptr && primitives[i].count == 3) {
           PreparedTriangle& record = (*chunk_records)[prepared];
-          const Preparation p = prepare_triangle(counting, vertices, codes, primitives[i], record);
+          const Preparation p =
+              prepare_triangle(counting, vertices, codes, primitives[i], record, &tiny);
           if (p == Preparation::Finished) continue;
           if (p == Preparation::Prepared) {
             bins.add(chunk, tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
+            continue;
+          }
+          if (p == Preparation::Fragments) {  // each to the tile of its pixel, in order
+            for (int k = 0; k < tiny.count; ++k) {
+              const PreparedFragment& f = tiny.fragment[k];
+              const auto entry = static_cast<std::uint32_t>(chunk_fragments->size());
+              chunk_fragments->push_back(f);
+              bins.add(chunk, tiles_of_bounds(grid, {f.x, f.y, f.x + 1, f.y + 1}),
+                       kFragmentBit | entry);
+            }
             continue;
           }
         }
@@ -283,6 +303,10 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
           }
           if (entry & kRecordBit) {
             draw_prepared_triangle(t, records[chunk][entry & ~kRecordBit]);
+            continue;
+          }
+          if (entry & kFragmentBit) {
+            draw_prepared_fragment(t, fragments[chunk][entry & ~kFragmentBit]);
             continue;
           }
           t.primitive_stats = owner[entry] == tile ? &tile_stats[tile] : &not_counted;

@@ -15,6 +15,10 @@ namespace softgl::pipeline {
 // and the same counts in ctx.stats whatever the thread count: every pixel belongs to one tile,
 // and a tile applies the primitives that touch it in their order. Each primitive's
 // per-primitive counts are made by the first tile it is binned to.
+// The most primitives a tiled draw takes (its bin entries' numbers); larger draws take the
+// serial loop.
+inline constexpr std::size_t kMaxTiledPrimitives = std::size_t{1} << 30;
+
 void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
                            std::span<const VertexCodes> codes,
                            std::span<const assembly::Primitive> primitives, int threads);

@@ -424,19 +424,46 @@ void draw_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
 
 namespace {
 
-// A triangle of at most kTinyCandidates candidate pixels that covers none of their centres
-// (the exact edge tests of raster::for_each_covered_pixel). Triangles of about a pixel miss
-// every centre about half the time (measured: 334k of 711k set-up triangles a frame of
-// tiny_1m); found here, they take no record, no bin entry and no tile's time.
-constexpr int kTinyCandidates = 4;
+// The covered centres (the exact edge tests of raster::for_each_covered_pixel) of a
+// triangle of at most kTinyCandidates candidate pixels, into x and y in that walk's order;
+// -1 for a larger triangle. Triangles of about a pixel miss every centre about half the time
+// (measured: 334k of 711k set-up triangles a frame of tiny_1m); found here, they take no
+// record, no bin entry and no tile's time, and the others can be shaded here
+// (PreparedFragment).
+constexpr int kTinyCandidates = kMaxPreparedFragments;
 
-bool misses_every_centre(const raster::TriangleSetup& t) {
+// The depth and colour the span loop gives pixel (x, y) of the flat or Gouraud triangle `s`
+// (set up as `t`), in the per-fragment path's operations, which are the loop's lanes' in the
+// same order (span_shading.hpp; SpanShading.MatchesThePerFragmentPath): weights_at,
+// fill_triangle's depth plus the offset, depth_passes' quantisation, interpolate and
+// pack_rgba8 on the colours span_colors_of chose.
+PreparedFragment fragment_of(const DrawContext& ctx, const raster::TriangleSetup& t,
+                             const SpanTriangle& s, int x, int y) {
+  const PixelWeights w = weights_at(t, x, y);
+  const float z = s.z0 + w.screen[1] * s.dz1 + w.screen[2] * s.dz2;
+  PreparedFragment f{x, y, quantised_depth(ctx, z + s.depth_offset), s.flat_color};
+  if (s.shading == SpanShading::Gouraud) {
+    const float* v = s.vertex_values;
+    glm::vec4 color;
+    for (int c = 0; c < 4; ++c) {
+      color[c] =
+          w.perspective[0] * v[c] + w.perspective[1] * v[4 + c] + w.perspective[2] * v[8 + c];
+    }
+    f.color = pack_rgba8(color);
+  }
+  return f;
+}
+
+int tiny_covered_centres(const raster::TriangleSetup& t, int* x, int* y) {
   const PixelRect& b = t.bounds;
-  if ((b.x1 - b.x0) * (b.y1 - b.y0) > kTinyCandidates) return false;
-  bool covered = false;
-  raster::for_each_covered_pixel(t, b,
-                                 [&](int, int, const raster::EdgeValues&) { covered = true; });
-  return !covered;
+  if ((b.x1 - b.x0) * (b.y1 - b.y0) > kTinyCandidates) return -1;
+  int covered = 0;
+  raster::for_each_covered_pixel(t, b, [&](int px, int py, const raster::EdgeValues&) {
+    x[covered] = px;
+    y[covered] = py;
+    ++covered;
+  });
+  return covered;
 }
 
 }  // namespace
@@ -452,7 +479,8 @@ bool prepares_triangles(const DrawContext& ctx) {
 // same order with the same counts.
 Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> vertices,
                              std::span<const VertexCodes> codes,
-                             const assembly::Primitive& primitive, PreparedTriangle& out) {
+                             const assembly::Primitive& primitive, PreparedTriangle& out,
+                             TinyFragments* fragments) {
   const std::uint32_t* ids = primitive.v;
   const VertexCodes &ca = codes[ids[0]], &cb = codes[ids[1]], &cc = codes[ids[2]];
   if (!ca.valid || !cb.valid || !cc.valid) return Preparation::Finished;
@@ -479,7 +507,9 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
   if (!raster::setup_triangle(*corners[0], *corners[1], *corners[2], ctx.clip_rect, setup)) {
     return Preparation::Finished;
   }
-  if (misses_every_centre(setup)) {  // rasterized, as the serial loop counts it, to no pixel
+  int covered_x[kTinyCandidates], covered_y[kTinyCandidates];
+  const int covered = tiny_covered_centres(setup, covered_x, covered_y);
+  if (covered == 0) {  // rasterized, as the serial loop counts it, to no pixel
     ++ctx.primitive_stats->triangles_rasterized;
     return Preparation::Finished;
   }
@@ -495,6 +525,18 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
       front_facing && corner_provokes
           ? ctx.window_vertices[p].front_color
           : shade::facing_color(ctx.state, vertices[p].varyings, front_facing);
+  if (fragments != nullptr && covered > 0 && ctx.state.shading != ShadingModel::Phong) {
+    // Shaded now into 16 bytes a fragment (fragment_of). Not Phong: its lighting is the
+    // costly part, and the tiles light only what passes the depth test.
+    SpanTriangle s;
+    span_shading_of(ctx, setup, front_facing, flat_color, s);
+    span_geometry_of(ctx, setup, s);
+    fragments->count = covered;
+    for (int k = 0; k < covered; ++k) {
+      fragments->fragment[k] = fragment_of(ctx, setup, s, covered_x[k], covered_y[k]);
+    }
+    return Preparation::Fragments;
+  }
   span_shading_of(ctx, setup, front_facing, flat_color, out.span);
   span_geometry_of(ctx, setup, out.span);
   out.edge_biases = 0;
@@ -506,6 +548,25 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
   out.bounds = setup.bounds;
   out.small = is_small(setup);
   return Preparation::Prepared;
+}
+
+void draw_prepared_fragment(DrawContext& ctx, const PreparedFragment& fragment) {
+  // What the loop's lanes do with a covered pixel (span_shading.cpp shade_stamp): the test
+  // against the stored depth, the depth written where it passes and writes are on (nothing
+  // tested or written without the test), the colour through the colour mask.
+  ++ctx.stats.fragments_generated;
+  const SpanState& state = ctx.span_state;
+  const auto x = static_cast<std::size_t>(fragment.x), y = static_cast<std::size_t>(fragment.y);
+  if (state.depth_test) {
+    float& stored = ctx.target.depth_data()[y * static_cast<std::size_t>(ctx.target.width()) + x];
+    if (!depth::depth_test_passes(state.depth_func, fragment.depth, stored)) return;
+    if (state.depth_write) stored = fragment.depth;
+  }
+  ++ctx.stats.fragments_passed_depth;
+  std::uint32_t& pixel =
+      ctx.target.color_data()[y * static_cast<std::size_t>(ctx.target.row_length()) + x];
+  const std::uint32_t mask = state.write_mask;
+  pixel = (pixel & ~mask) | (fragment.color & mask);
 }
 
 void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle) {

@@ -178,6 +178,69 @@ TEST(Threads, EveryThreadCountDrawsTheSameBytesAndCounts) {
   }
 }
 
+// Triangles of about a pixel, which a tiled draw shades while it prepares them (16-byte
+// fragments: tiled_draw.cpp) and the serial loop through the span loop's stamps: under a
+// perspective, flat and Gouraud, every depth function, depth writes on and off, colour masks,
+// polygon offset, both facings, some at pixel centres where the tie rule decides, drawn twice.
+Scene tiny_scene(std::uint32_t seed, int width, int height) {
+  Scene s = random_scene(seed, width, height);  // its frustum and light
+  std::mt19937 rng(seed * 7919u + 1u);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), spot(-0.9f, 0.9f);
+  auto chance = [&](float p) { return unit(rng) < p; };
+  s.type = PrimitiveType::Triangles;
+  s.state = DrawState{};
+  s.state.viewport = {0, 0, width, height};
+  s.state.projection = random_scene(seed, width, height).state.projection;
+  s.state.modelview[3] = glm::vec4(0.0f, 0.0f, -2.0f, 1.0f);
+  s.state.shading = chance(0.5f) ? ShadingModel::Flat : ShadingModel::Gouraud;
+  s.state.lighting = chance(0.5f);
+  s.state.light.lights[0].enabled = true;
+  s.state.light.lights[0].position = glm::vec4(1.0f, 2.0f, 1.0f, 1.0f);
+  s.state.depth_test = chance(0.8f);
+  const DepthFunc funcs[] = {DepthFunc::Less,        DepthFunc::LessEqual, DepthFunc::Greater,
+                             DepthFunc::Equal,       DepthFunc::NotEqual,  DepthFunc::Always,
+                             DepthFunc::GreaterEqual};
+  s.state.depth_func = funcs[seed % std::size(funcs)];
+  s.state.depth_write = chance(0.8f);
+  s.state.cull = chance(0.5f) ? CullMode::Back : CullMode::None;
+  if (chance(0.3f)) s.state.color_mask = glm::bvec4(true, false, true, false);
+  s.state.polygon_offset_fill = chance(0.3f);
+  s.state.polygon_offset_factor = 1.5f;
+  s.state.polygon_offset_units = 2.0f;
+  s.vertices = {};
+  const float pixel = 2.0f * 0.6f * 2.0f / static_cast<float>(width);  // at z = -2
+  for (int i = 0; i < 1500; ++i) {
+    const float size = pixel * (0.3f + 2.2f * unit(rng));
+    glm::vec3 a(spot(rng), spot(rng), 0.5f * spot(rng));
+    if (chance(0.2f)) a = glm::round(a / pixel) * pixel;  // corners on a pixel grid
+    const glm::vec3 corners[3] = {a, a + glm::vec3(size, 0.0f, 0.1f * size),
+                                  a + glm::vec3(chance(0.5f) ? 0.0f : size, size, 0.0f)};
+    const bool flip = chance(0.3f);  // the other facing
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3& p = corners[flip ? 2 - k : k];
+      s.vertices.positions.emplace_back(p, 1.0f);
+      s.vertices.colors.emplace_back(unit(rng), unit(rng), unit(rng), unit(rng));
+      s.vertices.normals.push_back(glm::normalize(glm::vec3(spot(rng), spot(rng), 1.0f)));
+      s.texcoords.emplace_back(0.0f, 0.0f);
+    }
+  }
+  return s;
+}
+
+TEST(Threads, TinyTrianglesShadedWhilePreparedAreTheSerialLoops) {
+  constexpr int kWidth = 300, kHeight = 200;
+  for (std::uint32_t seed = 0; seed < 28; ++seed) {
+    SCOPED_TRACE(seed);
+    const Scene scene = tiny_scene(seed, kWidth, kHeight);
+    const Result serial = render(scene, 0, kWidth, kHeight);
+    ASSERT_GT(serial.stats.fragments_generated, 500u) << "the scene draws little";
+    for (const int threads : {1, 2, 8}) {
+      SCOPED_TRACE(threads);
+      expect_same(serial, render(scene, threads, kWidth, kHeight));
+    }
+  }
+}
+
 TEST(Threads, ClearsDeferredBetweenDrawsAreTheSameOnEveryThreadCount) {
   // The serial loop writes the deferred clear before drawing; tiles write it tile by tile,
   // keeping the first draw's depth, and clear the pixels no primitive touches too.
