@@ -91,6 +91,13 @@ struct DrawBuffers {
   std::vector<assembly::Primitive> primitives;
 };
 
+// Whether every triangle of the primitive type is provoked by one of its own corners
+// (assembly.cpp): not a quad's first half, provoked by the quad's fourth vertex.
+bool provoked_by_a_corner(PrimitiveType type) {
+  return type == PrimitiveType::Triangles || type == PrimitiveType::TriangleStrip ||
+         type == PrimitiveType::TriangleFan;
+}
+
 std::uint32_t color_write_mask(glm::bvec4 mask) {
   std::uint32_t bits = 0;
   for (int c = 0; c < 4; ++c) {
@@ -176,19 +183,47 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   const vertex::VertexProcessor vertex_processor(state);
   const vertex::ScreenMapping mapping{ctx.planes, ctx.viewport, raster::kMaxWindowCoordinate};
   std::vector<WindowVertex>& window_vertices = buffers.window_vertices;
-  vertices.resize(vertex_total);
+  const std::size_t elements = stream.indices.empty() ? stream.vertex_count : stream.indices.size();
+  const std::size_t primitive_total = assembly::primitive_count(call.primitive, elements);
+  // The primitives binned to tiles, or the serial loop (below).
+  const bool tiled = tiles && primitive_total < pipeline::kMaxTiledPrimitives;
+  // Window vertices and codes alone, no ClipVertex records (128 bytes a vertex written, a
+  // geometry-bound draw's largest memory traffic), where the tiled draw prepares every
+  // triangle and no stage reads a record: each triangle's provoking vertex is one of its
+  // corners (its window vertex holds the flat colour), one-sided lighting without textures
+  // or secondary colours (needs_second_varyings), no user clip planes, and no vertex beyond
+  // the guard band — found in the pass itself; then the records are made after all.
+  const bool window_alone = tiled && vertex_processor.makes_window_vertices_alone() &&
+                            pipeline::prepares_triangles(ctx) &&
+                            provoked_by_a_corner(call.primitive) &&
+                            !vertex::needs_second_varyings(state) && state.clip_planes_enabled == 0;
+  if (!window_alone) vertices.resize(vertex_total);
   codes.resize(vertex_total);
   window_vertices.resize(vertex_total);
   const vertex::ScreenOutputs screen{&mapping, codes.data(), window_vertices.data()};
-  // Whether any vertex is outside the view volume or a user plane, from each batch's codes
-  // while they are in the cache.
-  std::atomic<unsigned> outside_bits{0};
+  // Whether any vertex is outside the view volume or a user plane, and whether any is beyond
+  // the guard band (clipping), from each batch's codes while they are in the cache.
+  std::atomic<unsigned> outside_bits{0}, clipping_bits{0};
   pipeline::parallel_for_range(vertex_total, 4096, threads, [&](std::size_t i0, std::size_t i1) {
-    vertex_processor.process(stream, i0, i1, vertices.data(), screen);
-    unsigned bits = 0;
-    for (std::size_t i = i0; i < i1; ++i) bits |= codes[i].view_volume | codes[i].user;
+    vertex_processor.process(stream, i0, i1, window_alone ? nullptr : vertices.data(), screen);
+    unsigned bits = 0, clipping = 0;
+    for (std::size_t i = i0; i < i1; ++i) {
+      bits |= codes[i].view_volume | codes[i].user;
+      clipping |= codes[i].guard_band | codes[i].user;
+    }
     if (bits != 0) outside_bits.fetch_or(bits, std::memory_order_relaxed);
+    if (clipping != 0) clipping_bits.fetch_or(clipping, std::memory_order_relaxed);
   });
+  const bool records_skipped = window_alone && clipping_bits.load() == 0;
+  if (window_alone && !records_skipped) {  // a triangle may be clipped: it reads the records
+    vertices.resize(vertex_total);
+    pipeline::parallel_for_range(vertex_total, 4096, threads, [&](std::size_t i0, std::size_t i1) {
+      vertex_processor.process(stream, i0, i1, vertices.data(), screen);
+    });
+  }
+  // Nothing may read a record the pass did not make: an empty span where it made none.
+  const std::span<const ClipVertex> records =
+      records_skipped ? std::span<const ClipVertex>{} : std::span<const ClipVertex>(vertices);
   stats.vertices_processed = vertex_total;
   ctx.window_vertices = window_vertices;
   if (ctx.clip_rect.x0 >= ctx.clip_rect.x1 || ctx.clip_rect.y0 >= ctx.clip_rect.y1) {
@@ -197,14 +232,13 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   }
   // Primitive assembly, then each primitive through clipping, culling, raster and merging in
   // draw order (the order is what makes the picture deterministic).
-  const std::size_t elements = stream.indices.empty() ? stream.vertex_count : stream.indices.size();
   // Quads split as llvmpipe splits them: along v1-v3 in a draw that needs clipping
   // (assembly.hpp, QuadSplit).
   const assembly::QuadSplit quad_split =
       outside_bits.load() != 0 ? assembly::QuadSplit::AlongV1V3 : assembly::QuadSplit::AlongV0V2;
   // Resized, not cleared: the kept list of a mesh drawn again is written over, in parallel
   // parts (each primitive follows from its number).
-  primitives.resize(assembly::primitive_count(call.primitive, elements));
+  primitives.resize(primitive_total);
   pipeline::parallel_for_range(
       primitives.size(), kIndexChunk, threads, [&](std::size_t first, std::size_t last) {
         assembly::assemble_primitive_range(call.primitive, elements, stream.indices, first, last,
@@ -217,8 +251,8 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   // (frame_bench 1920x1080 Gouraud, min of 4 interleaved runs): sphere_1m 121.8 -> 83.6 ms,
   // tiny_1m 215.6 -> 205.1, layers 97.8 -> 91.7, bunny and sphere_6k equal. (Bin entries hold
   // 30-bit primitive numbers: larger draws take the serial loop.)
-  if (tiles && primitives.size() < pipeline::kMaxTiledPrimitives) {
-    pipeline::draw_primitives_tiled(ctx, vertices, codes, primitives, threads);
+  if (tiled) {
+    pipeline::draw_primitives_tiled(ctx, records, codes, primitives, threads);
     if (stats_out) *stats_out = stats;
     return;
   }

@@ -515,14 +515,16 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
   }
   // The record is not reset first: span_shading_of and span_geometry_of write every field
   // the triangle's shading reads (the others keep an earlier triangle's values, unread).
-  // Flat shading's colour, the provoking vertex's: from the copy in its window vertex when it
-  // is a front-facing corner of the triangle (loaded for the setup already; a triangle of a
-  // GL_TRIANGLES draw is provoked by its last corner), else from its varyings, a cache miss
-  // away in the draw's processed vertices. Only flat triangles read it (span_colors_of).
+  // Flat shading's colour, the provoking vertex's: from the copy of its front colour in its
+  // window vertex when it is a corner of the triangle (loaded for the setup already; a
+  // triangle of a GL_TRIANGLES draw is provoked by its last corner) and the front colour is
+  // the one facing_color picks (a front face, or back colours unused), else from its varyings,
+  // a cache miss away in the draw's processed vertices. Only flat triangles read it
+  // (span_colors_of). A draw that makes no records (pipeline.cpp) relies on the first case.
   const std::uint32_t p = primitive.provoking;
   const bool corner_provokes = p == ids[0] || p == ids[1] || p == ids[2];
   const glm::vec4& flat_color =
-      front_facing && corner_provokes
+      corner_provokes && (front_facing || !shade::back_colors_used(ctx.state))
           ? ctx.window_vertices[p].front_color
           : shade::facing_color(ctx.state, vertices[p].varyings, front_facing);
   if (fragments != nullptr && covered > 0 && ctx.state.shading != ShadingModel::Phong) {

@@ -111,11 +111,21 @@ HWY_INLINE Int32Vec outcode_lanes(const FloatVec clip[4], FloatVec wx, FloatVec 
   return code;
 }
 
-// screen_vertex (vertex_processing.cpp) for the vertices first..first+n-1 of one vector,
-// whose ClipVertex records are already written: valid, the two outcodes and the window
-// vertex in lanes (softgl::to_window's operations), the user clip codes per vertex.
+// One vector of processed vertices, interleaved (x0 y0 z0 w0 x1 ...): what ProcessVerticesLanes
+// copies into each vertex's ClipVertex and WindowVertex.
+struct InterleavedVertices {
+  const float* clip;      // 4 floats a vertex
+  const float* front;     // 4
+  const float* position;  // 3, the eye position
+  const float* normal;    // 3, the eye normal
+};
+
+// screen_vertex (vertex_processing.cpp) for the vertices first..first+n-1 of one vector:
+// valid, the two outcodes and the window vertex in lanes (softgl::to_window's operations),
+// the user clip codes per vertex. `out`: their ClipVertex records, which the window vertices
+// point at, or null where the draw makes none (ProcessVerticesLanes).
 HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4], std::size_t first,
-                             std::size_t n, const ClipVertex* out) {
+                             std::size_t n, const ClipVertex* out, const InterleavedVertices& v) {
   const FloatTag df;
   const Int32Tag di;
   const ScreenMapping& m = *screen.mapping;
@@ -147,11 +157,7 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
                 offsetof(clip::VertexCodes, guard_band) == 1 &&
                 offsetof(clip::VertexCodes, user) == 2 && offsetof(clip::VertexCodes, valid) == 3 &&
                 offsetof(clip::VertexCodes, windowed) == 4 && sizeof(bool) == 1);
-  static_assert(offsetof(WindowVertex, z) == 8 && offsetof(WindowVertex, inv_w) == 12 &&
-                offsetof(WindowVertex, eye_normal) ==
-                    offsetof(WindowVertex, eye_position) + sizeof(glm::vec3) &&
-                offsetof(Varyings, eye_normal) ==
-                    offsetof(Varyings, eye_position) + sizeof(glm::vec3));
+  static_assert(offsetof(WindowVertex, z) == 8 && offsetof(WindowVertex, inv_w) == 12);
   const Int32Vec packed_codes =
       hn::Or(hn::Or(view, hn::ShiftLeft<8>(guard)),
              hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Set(di, 1 << 24)));
@@ -165,15 +171,16 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
     std::memcpy(static_cast<void*>(&code), code_words + i, 4);
     code.windowed = windowed_lanes[i] != 0;
     if (m.planes.user_enabled != 0) {
-      code.user = clip::compute_user_outcode(out[first + i].clip, m.planes);
+      glm::vec4 c;
+      std::memcpy(static_cast<void*>(&c), v.clip + 4 * i, sizeof(c));
+      code.user = clip::compute_user_outcode(c, m.planes);
     }
     WindowVertex& w = screen.window[first + i];
     std::memcpy(static_cast<void*>(&w.xy), window_xyzw + 4 * i, 4 * sizeof(float));  // xy z 1/w
-    const Varyings& varyings = out[first + i].varyings;  // just written: in the cache
-    w.varyings = &varyings;
-    w.front_color = varyings.front_color;
-    std::memcpy(static_cast<void*>(&w.eye_position), &varyings.eye_position,
-                2 * sizeof(glm::vec3));  // and eye_normal
+    w.varyings = out != nullptr ? &out[first + i].varyings : nullptr;
+    std::memcpy(static_cast<void*>(&w.front_color), v.front + 4 * i, sizeof(w.front_color));
+    std::memcpy(static_cast<void*>(&w.eye_position), v.position + 3 * i, sizeof(w.eye_position));
+    std::memcpy(static_cast<void*>(&w.eye_normal), v.normal + 3 * i, sizeof(w.eye_normal));
   }
 }
 
@@ -186,6 +193,7 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
   // A ClipVertex's second cache line only where the draw reads it (needs_second_varyings):
   // 1M separate tiny triangles, Gouraud, 2 threads, see the commit for the measured change.
+  // No ClipVertex at all where `out` is null: the window vertices and codes alone.
   const bool second = needs_second_varyings(state);
   // The results of one vector of vertices, interleaved (x0 y0 z0 w0 x1 ...) so that each
   // vertex's vectors are copied into its ClipVertex whole, written back at the end of each
@@ -233,7 +241,7 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
     hn::StoreInterleaved4(front[0], front[1], front[2], front[3], df, front_out);
     hn::StoreInterleaved3(point.x, point.y, point.z, df, position_out);
     hn::StoreInterleaved3(normal.x, normal.y, normal.z, df, normal_out);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; out != nullptr && i < n; ++i) {
       ClipVertex& v = out[first + i];
       Varyings& o = v.varyings;
       std::memcpy(&v.clip, clip_out + 4 * i, sizeof(v.clip));
@@ -241,7 +249,7 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
       std::memcpy(&o.eye_position, position_out + 3 * i, sizeof(o.eye_position));
       std::memcpy(&o.eye_normal, normal_out + 3 * i, sizeof(o.eye_normal));
     }
-    if (second) {
+    if (second && out != nullptr) {
       FloatVec texcoord_in[4], texcoord[4];
       gather(stream.texcoords, stream.current_texcoord, first, n, texcoord_in);
       transform4(state.texture_matrix, texcoord_in, texcoord);
@@ -255,7 +263,9 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
         o.back_secondary = glm::vec3(0.0f);
       }
     }
-    if (screen.mapping != nullptr) screen_lanes(screen, clip, first, n, out);
+    if (screen.mapping != nullptr) {
+      screen_lanes(screen, clip, first, n, out, {clip_out, front_out, position_out, normal_out});
+    }
   }
 }
 

@@ -18,7 +18,8 @@ namespace softgl::vertex {
 // evaluate_lighting); with it null the vertex colour, as process_vertex does with lighting
 // off or under Phong shading.
 // With `screen` mapped, also each vertex's outcodes and window vertex (screen_vertex's
-// comparisons and float operations, in lanes).
+// comparisons and float operations, in lanes); then `out` may be null: no ClipVertex records
+// are written, and the window vertices point at none (WindowVertex::varyings null).
 void process_vertices_lanes(const DrawState& state, const VertexTransforms& transforms,
                             const shade::LightingConstants* lighting, const VertexStream& stream,
                             std::size_t begin, std::size_t end, ClipVertex* out,

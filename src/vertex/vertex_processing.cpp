@@ -3,6 +3,7 @@
 #include <cmath>
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "softgl/error.hpp"
 #include "vertex/vertex_lanes.hpp"
 
 namespace softgl::vertex {
@@ -112,6 +113,7 @@ void VertexProcessor::process(const VertexStream& stream, std::size_t begin, std
     case Path::PerVertex:
       break;
   }
+  if (out == nullptr) throw Error("vertex processing: window vertices alone need the SIMD loop");
   for (std::size_t i = begin; i < end; ++i) {
     out[i] = process_vertex(state_, transforms_, stream, i);
     if (screen.mapping != nullptr) {

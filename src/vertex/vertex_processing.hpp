@@ -72,9 +72,12 @@ class VertexProcessor {
   explicit VertexProcessor(const DrawState& state);
 
   // Vertices [begin, end) of `stream` into out[begin, end), and their outcodes and window
-  // vertices into `screen`'s arrays at the same indices when it has a mapping.
+  // vertices into `screen`'s arrays at the same indices when it has a mapping. `out` may be
+  // null where makes_window_vertices_alone() and `screen` is mapped: the codes and window
+  // vertices alone (their `varyings` null), bit for bit those a full pass makes.
   void process(const VertexStream& stream, std::size_t begin, std::size_t end, ClipVertex* out,
                const ScreenOutputs& screen = {}) const;
+  bool makes_window_vertices_alone() const { return path_ != Path::PerVertex; }
 
  private:
   enum class Path { PerVertex, LanesUnlit, LanesLit };

@@ -182,6 +182,8 @@ TEST(Threads, EveryThreadCountDrawsTheSameBytesAndCounts) {
 // fragments: tiled_draw.cpp) and the serial loop through the span loop's stamps: under a
 // perspective, flat and Gouraud, every depth function, depth writes on and off, colour masks,
 // polygon offset, both facings, some at pixel centres where the tie rule decides, drawn twice.
+// All inside the guard band but one large triangle in a third of the scenes: the draws with
+// none make no ClipVertex records (pipeline.cpp), the others make them after the codes.
 Scene tiny_scene(std::uint32_t seed, int width, int height) {
   Scene s = random_scene(seed, width, height);  // its frustum and light
   std::mt19937 rng(seed * 7919u + 1u);
@@ -191,7 +193,7 @@ Scene tiny_scene(std::uint32_t seed, int width, int height) {
   s.state = DrawState{};
   s.state.viewport = {0, 0, width, height};
   s.state.projection = random_scene(seed, width, height).state.projection;
-  s.state.modelview[3] = glm::vec4(0.0f, 0.0f, -2.0f, 1.0f);
+  s.state.modelview[3] = glm::vec4(0.0f, 0.0f, -1.2f, 1.0f);  // all within near and far
   s.state.shading = chance(0.5f) ? ShadingModel::Flat : ShadingModel::Gouraud;
   s.state.lighting = chance(0.5f);
   s.state.light.lights[0].enabled = true;
@@ -208,7 +210,7 @@ Scene tiny_scene(std::uint32_t seed, int width, int height) {
   s.state.polygon_offset_factor = 1.5f;
   s.state.polygon_offset_units = 2.0f;
   s.vertices = {};
-  const float pixel = 2.0f * 0.6f * 2.0f / static_cast<float>(width);  // at z = -2
+  const float pixel = 2.0f * 0.6f * 1.2f / static_cast<float>(width);  // at z = -1.2
   for (int i = 0; i < 1500; ++i) {
     const float size = pixel * (0.3f + 2.2f * unit(rng));
     glm::vec3 a(spot(rng), spot(rng), 0.5f * spot(rng));
@@ -221,6 +223,15 @@ Scene tiny_scene(std::uint32_t seed, int width, int height) {
       s.vertices.positions.emplace_back(p, 1.0f);
       s.vertices.colors.emplace_back(unit(rng), unit(rng), unit(rng), unit(rng));
       s.vertices.normals.push_back(glm::normalize(glm::vec3(spot(rng), spot(rng), 1.0f)));
+      s.texcoords.emplace_back(0.0f, 0.0f);
+    }
+  }
+  if (seed % 3 == 0) {  // one triangle far beyond the guard band: clipped, from the records
+    for (const glm::vec3 p : {glm::vec3(-0.5f, -0.5f, 0.0f), glm::vec3(900.0f, -0.4f, 0.0f),
+                              glm::vec3(-0.4f, 0.5f, 0.0f)}) {
+      s.vertices.positions.emplace_back(p, 1.0f);
+      s.vertices.colors.emplace_back(0.9f, 0.5f, 0.1f, 1.0f);
+      s.vertices.normals.emplace_back(0.0f, 0.0f, 1.0f);
       s.texcoords.emplace_back(0.0f, 0.0f);
     }
   }
