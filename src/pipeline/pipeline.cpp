@@ -197,6 +197,26 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
                             pipeline::prepares_triangles(ctx) &&
                             provoked_by_a_corner(call.primitive) &&
                             !vertex::needs_second_varyings(state) && state.clip_planes_enabled == 0;
+  // Separate triangles of such a draw (GL_TRIANGLES without indices: tiny_1m, triangle soups)
+  // have their vertices made in the tiled draw's first pass, a few hundred at a time, so that
+  // their window vertices never leave the cache (tiled_draw.hpp); if one needs clipping the
+  // draw goes on below as any other.
+  const bool on_target = ctx.clip_rect.x0 < ctx.clip_rect.x1 && ctx.clip_rect.y0 < ctx.clip_rect.y1;
+  if (window_alone && on_target && stream.indices.empty() &&
+      call.primitive == PrimitiveType::Triangles) {
+    const pipeline::SeparateTriangles separate{
+        primitive_total, [&](std::size_t first, std::size_t last, pipeline::VertexCodes* made_codes,
+                             WindowVertex* made_window) {
+          vertex_processor.process(stream, first, last, nullptr,
+                                   {&mapping, made_codes, made_window, first});
+        }};
+    stats.vertices_processed = vertex_total;
+    stats.primitives_assembled = primitive_total;
+    if (pipeline::draw_separate_triangles_tiled(ctx, separate, threads)) {
+      if (stats_out) *stats_out = stats;
+      return;
+    }
+  }
   if (!window_alone) vertices.resize(vertex_total);
   codes.resize(vertex_total);
   window_vertices.resize(vertex_total);
@@ -226,7 +246,7 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
       records_skipped ? std::span<const ClipVertex>{} : std::span<const ClipVertex>(vertices);
   stats.vertices_processed = vertex_total;
   ctx.window_vertices = window_vertices;
-  if (ctx.clip_rect.x0 >= ctx.clip_rect.x1 || ctx.clip_rect.y0 >= ctx.clip_rect.y1) {
+  if (!on_target) {
     if (stats_out) *stats_out = stats;
     return;  // nothing of the viewport is on the target
   }

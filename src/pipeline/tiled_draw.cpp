@@ -9,15 +9,14 @@
 
 #include "softgl/pipeline.hpp"
 
-#if SOFTGL_PARALLEL_STD_THREAD
-#include <atomic>
-#else
+#if !SOFTGL_PARALLEL_STD_THREAD
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -172,12 +171,21 @@ void parallel_for_range(std::size_t count, std::size_t grain, int threads,
 #endif
 }
 
-void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
-                           std::span<const VertexCodes> codes,
-                           std::span<const assembly::Primitive> primitives, int threads) {
+namespace {
+
+// The separate triangles pass 1 makes the vertices of at a time (SeparateTriangles): 768
+// window vertices and codes, 52 KB, stay in the cache from their making to their triangles.
+constexpr std::size_t kSeparateTrianglesAtATime = 1024;
+
+// draw_primitives_tiled, or with `separate` draw_separate_triangles_tiled (`primitives` then
+// unused): false when a separate triangle needs clipping, before anything is drawn.
+bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
+                std::span<const VertexCodes> codes, std::span<const assembly::Primitive> primitives,
+                const SeparateTriangles* separate, int threads) {
   const TileGrid grid = TileGrid::over(ctx.clip_rect);
   const std::size_t tiles = grid.count();
-  const std::size_t chunks = (primitives.size() + kChunkPrimitives - 1) / kChunkPrimitives;
+  const std::size_t primitive_count = separate != nullptr ? separate->count : primitives.size();
+  const std::size_t chunks = (primitive_count + kChunkPrimitives - 1) / kChunkPrimitives;
 
   // Pass 1: the bins (TileBins) list each chunk's primitives that may touch each tile;
   // owner[primitive] is the first of its tiles, the one that counts it. A triangle the span
@@ -199,13 +207,15 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   // primitives every draw).
   if (owner.size() < primitives.size()) owner.resize(primitives.size());
   const bool prepare = prepares_triangles(ctx);
+  if (separate != nullptr && !prepare) return false;
+  std::atomic<bool> needs_clipping{false};  // a separate triangle: drawn the usual way
   if (prepare && records.size() < chunks) records.resize(chunks);
   if (prepare && fragments.size() < chunks) fragments.resize(chunks);
   std::vector<DrawStats> chunk_stats(chunks);
   parallel_for_range(chunks, 1, threads, [&](std::size_t first, std::size_t last) {
     for (std::size_t chunk = first; chunk < last; ++chunk) {
       const std::size_t begin = chunk * kChunkPrimitives;
-      const std::size_t end = std::min(primitives.size(), begin + kChunkPrimitives);
+      const std::size_t end = std::min(primitive_count, begin + kChunkPrimitives);
       DrawContext counting(ctx.state, ctx.target, chunk_stats[chunk]);
       static_cast<DrawConstants&>(counting) = ctx;
       std::vector<PreparedTriangle>* chunk_records = prepare ? &records[chunk] : nullptr;
@@ -216,26 +226,55 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       if (chunk_fragments != nullptr) chunk_fragments->clear();  // its capacity kept
       std::uint32_t prepared = 0;
       TinyFragments tiny;
+      // Bins what prepare_triangle made of a triangle; false: it needs the general path.
+      const auto bin_prepared = [&](Preparation p, const PreparedTriangle& record) {
+        if (p == Preparation::Prepared) {
+          bins.add(chunk, tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
+        } else if (p == Preparation::Fragments) {  // each to the tile of its pixel, in order
+          for (int k = 0; k < tiny.count; ++k) {
+            const PreparedFragment& f = tiny.fragment[k];
+            const auto entry = static_cast<std::uint32_t>(chunk_fragments->size());
+            chunk_fragments->push_back(f);
+            bins.add(chunk, tiles_of_bounds(grid, {f.x, f.y, f.x + 1, f.y + 1}),
+                     kFragmentBit | entry);
+          }
+        }
+        return p != Preparation::General;
+      };
+      if (separate != nullptr) {
+        // The vertices a few hundred triangles at a time, into the thread's own arrays;
+        // each triangle names its corners there.
+        thread_local std::vector<VertexCodes> batch_codes;
+        thread_local std::vector<WindowVertex> batch_window;
+        batch_codes.resize(3 * kSeparateTrianglesAtATime);
+        batch_window.resize(3 * kSeparateTrianglesAtATime);
+        for (std::size_t b0 = begin; b0 < end && !needs_clipping.load();) {
+          const std::size_t b1 = std::min(end, b0 + kSeparateTrianglesAtATime);
+          separate->make(3 * b0, 3 * b1, batch_codes.data(), batch_window.data());
+          const std::size_t made = 3 * (b1 - b0);
+          counting.window_vertices = std::span<const WindowVertex>(batch_window.data(), made);
+          const std::span<const VertexCodes> batch(batch_codes.data(), made);
+          for (std::size_t i = b0; i < b1; ++i) {
+            const auto v = static_cast<std::uint32_t>(3 * (i - b0));
+            const assembly::Primitive triangle{{v, v + 1, v + 2}, v + 2, 3, 0b111};
+            PreparedTriangle& record = (*chunk_records)[prepared];
+            const Preparation p = prepare_triangle(counting, {}, batch, triangle, record, &tiny);
+            if (!bin_prepared(p, record)) {
+              needs_clipping.store(true);
+              break;
+            }
+          }
+          b0 = b1;
+        }
+        continue;
+      }
       for (std::size_t i = begin; i < end; ++i) {
         if (chunk_records != nullptr && primitives[i].count == 3) {
           PreparedTriangle& record = (*chunk_records)[prepared];
           const Preparation p =
               prepare_triangle(counting, vertices, codes, primitives[i], record, &tiny);
           if (p == Preparation::Finished) continue;
-          if (p == Preparation::Prepared) {
-            bins.add(chunk, tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
-            continue;
-          }
-          if (p == Preparation::Fragments) {  // each to the tile of its pixel, in order
-            for (int k = 0; k < tiny.count; ++k) {
-              const PreparedFragment& f = tiny.fragment[k];
-              const auto entry = static_cast<std::uint32_t>(chunk_fragments->size());
-              chunk_fragments->push_back(f);
-              bins.add(chunk, tiles_of_bounds(grid, {f.x, f.y, f.x + 1, f.y + 1}),
-                       kFragmentBit | entry);
-            }
-            continue;
-          }
+          if (bin_prepared(p, record)) continue;
         }
         const TileRange r = tiles_of(ctx, grid, codes, primitives[i]);
         if (r.skipped) continue;
@@ -248,6 +287,8 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
       }
     }
   });
+
+  if (needs_clipping.load()) return false;  // nothing drawn, nothing counted
 
   // Pass 2: the tiles, each with a context of its own (counters, scratch) writing only its
   // pixels; per-primitive counts go to the owner tile's counters, the rest are dropped.
@@ -321,6 +362,20 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
   }
   for (const DrawStats& s : chunk_stats) ctx.stats += s;
   for (const DrawStats& s : tile_stats) ctx.stats += s;
+  return true;
+}
+
+}  // namespace
+
+void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
+                           std::span<const VertexCodes> codes,
+                           std::span<const assembly::Primitive> primitives, int threads) {
+  draw_tiled(ctx, vertices, codes, primitives, nullptr, threads);
+}
+
+bool draw_separate_triangles_tiled(DrawContext& ctx, const SeparateTriangles& triangles,
+                                   int threads) {
+  return draw_tiled(ctx, {}, {}, {}, &triangles, threads);
 }
 
 }  // namespace softgl::pipeline

@@ -11,17 +11,35 @@
 
 namespace softgl::pipeline {
 
-// Draws `primitives` as the serial loop does, on up to `threads` threads, with the same pixels
-// and the same counts in ctx.stats whatever the thread count: every pixel belongs to one tile,
-// and a tile applies the primitives that touch it in their order. Each primitive's
-// per-primitive counts are made by the first tile it is binned to.
 // The most primitives a tiled draw takes (its bin entries' numbers); larger draws take the
 // serial loop.
 inline constexpr std::size_t kMaxTiledPrimitives = std::size_t{1} << 30;
 
+// Draws `primitives` as the serial loop does, on up to `threads` threads, with the same pixels
+// and the same counts in ctx.stats whatever the thread count: every pixel belongs to one tile,
+// and a tile applies the primitives that touch it in their order. Each primitive's
+// per-primitive counts are made by the first tile it is binned to.
 void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
                            std::span<const VertexCodes> codes,
                            std::span<const assembly::Primitive> primitives, int threads);
+
+// Separate triangles (GL_TRIANGLES without indices: triangle i is vertices 3i, 3i + 1 and
+// 3i + 2, provoked by the last) whose vertices pass 1 makes itself, a few hundred at a time
+// into arrays of its own that stay in the cache while their triangles are prepared, instead
+// of reading the draw's window vertices back from memory. make(first, last, codes, window)
+// writes the codes and window vertices of vertices [first, last) to codes[0..] and
+// window[0..] (vertex::ScreenOutputs::first).
+struct SeparateTriangles {
+  std::size_t count = 0;
+  std::function<void(std::size_t, std::size_t, VertexCodes*, WindowVertex*)> make;
+};
+
+// Draws separate triangles the same way, each prepared from the vertices pass 1 makes: the
+// draw has no ClipVertex records and no primitive list, so every triangle must be one
+// prepare_triangle prepares or finishes. Returns false, with nothing drawn or counted, when
+// one needs clipping: the caller then draws them the usual way.
+bool draw_separate_triangles_tiled(DrawContext& ctx, const SeparateTriangles& triangles,
+                                   int threads);
 
 // Runs body(i) for i in [0, count) on up to `threads` threads (oneTBB), in chunks of `grain`.
 void parallel_for_range(std::size_t count, std::size_t grain, int threads,

@@ -167,7 +167,7 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
   hn::Store(hn::IfThenElseZero(hn::RebindMask(di, windowed), hn::Set(di, 1)), di, windowed_lanes);
   hn::StoreInterleaved4(x, y, z, inv_w, df, window_xyzw);
   for (std::size_t i = 0; i < n; ++i) {
-    clip::VertexCodes& code = screen.codes[first + i];
+    clip::VertexCodes& code = screen.codes[first + i - screen.first];
     std::memcpy(static_cast<void*>(&code), code_words + i, 4);
     code.windowed = windowed_lanes[i] != 0;
     if (m.planes.user_enabled != 0) {
@@ -175,7 +175,7 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
       std::memcpy(static_cast<void*>(&c), v.clip + 4 * i, sizeof(c));
       code.user = clip::compute_user_outcode(c, m.planes);
     }
-    WindowVertex& w = screen.window[first + i];
+    WindowVertex& w = screen.window[first + i - screen.first];
     std::memcpy(static_cast<void*>(&w.xy), window_xyzw + 4 * i, 4 * sizeof(float));  // xy z 1/w
     w.varyings = out != nullptr ? &out[first + i].varyings : nullptr;
     std::memcpy(static_cast<void*>(&w.front_color), v.front + 4 * i, sizeof(w.front_color));

@@ -117,7 +117,8 @@ void VertexProcessor::process(const VertexStream& stream, std::size_t begin, std
   for (std::size_t i = begin; i < end; ++i) {
     out[i] = process_vertex(state_, transforms_, stream, i);
     if (screen.mapping != nullptr) {
-      screen_vertex(*screen.mapping, out[i], screen.codes[i], screen.window[i]);
+      screen_vertex(*screen.mapping, out[i], screen.codes[i - screen.first],
+                    screen.window[i - screen.first]);
     }
   }
 }

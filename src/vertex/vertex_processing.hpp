@@ -48,12 +48,14 @@ struct ScreenMapping {
   float max_window_coordinate = 0.0f;
 };
 
-// Where: codes[i] for vertex i and, where codes[i].windowed, window[i], which points at the
-// processed vertex's varyings.
+// Where: codes[i - first] for vertex i and, where that code is windowed, window[i - first],
+// which points at the processed vertex's varyings (`first`: the vertex at the arrays' start,
+// for a draw that makes a few vertices at a time into arrays of its own).
 struct ScreenOutputs {
   const ScreenMapping* mapping = nullptr;
   clip::VertexCodes* codes = nullptr;
   WindowVertex* window = nullptr;
+  std::size_t first = 0;
 };
 
 // The outcodes and window vertex of one processed vertex (what the SIMD loop computes in

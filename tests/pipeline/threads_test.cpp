@@ -183,7 +183,9 @@ TEST(Threads, EveryThreadCountDrawsTheSameBytesAndCounts) {
 // perspective, flat and Gouraud, every depth function, depth writes on and off, colour masks,
 // polygon offset, both facings, some at pixel centres where the tie rule decides, drawn twice.
 // All inside the guard band but one large triangle in a third of the scenes: the draws with
-// none make no ClipVertex records (pipeline.cpp), the others make them after the codes.
+// none make no ClipVertex records and have the tiled draw make their vertices as it prepares
+// their triangles (draw_separate_triangles_tiled); the others give that up at the large
+// triangle and make them after the codes (pipeline.cpp).
 Scene tiny_scene(std::uint32_t seed, int width, int height) {
   Scene s = random_scene(seed, width, height);  // its frustum and light
   std::mt19937 rng(seed * 7919u + 1u);
