@@ -198,7 +198,7 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
                             provoked_by_a_corner(call.primitive) &&
                             !vertex::needs_second_varyings(state) && state.clip_planes_enabled == 0;
   // Separate triangles of such a draw (GL_TRIANGLES without indices: tiny_1m, triangle soups)
-  // have their vertices made in the tiled draw's first pass, a few hundred at a time, so that
+  // have their vertices made in the tiled draw's first pass, a thousand at a time, so that
   // their window vertices never leave the cache (tiled_draw.hpp); if one needs clipping the
   // draw goes on below as any other.
   const bool on_target = ctx.clip_rect.x0 < ctx.clip_rect.x1 && ctx.clip_rect.y0 < ctx.clip_rect.y1;

@@ -173,8 +173,9 @@ void parallel_for_range(std::size_t count, std::size_t grain, int threads,
 
 namespace {
 
-// The separate triangles pass 1 makes the vertices of at a time (SeparateTriangles): 768
-// window vertices and codes, 52 KB, stay in the cache from their making to their triangles.
+// The separate triangles pass 1 makes the vertices of at a time (SeparateTriangles): 3072
+// window vertices and codes, about 210 KB, stay in the 512 KB L2 from their making to their
+// triangles (tiny_1m, one thread: 256 at a time was slower, 2048 and 4096 no faster).
 constexpr std::size_t kSeparateTrianglesAtATime = 1024;
 
 // draw_primitives_tiled, or with `separate` draw_separate_triangles_tiled (`primitives` then
@@ -242,8 +243,8 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         return p != Preparation::General;
       };
       if (separate != nullptr) {
-        // The vertices a few hundred triangles at a time, into the thread's own arrays;
-        // each triangle names its corners there.
+        // The vertices kSeparateTrianglesAtATime triangles at a time, into the thread's own
+        // arrays; each triangle names its corners there.
         thread_local std::vector<VertexCodes> batch_codes;
         thread_local std::vector<WindowVertex> batch_window;
         batch_codes.resize(3 * kSeparateTrianglesAtATime);

@@ -24,7 +24,7 @@ void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertice
                            std::span<const assembly::Primitive> primitives, int threads);
 
 // Separate triangles (GL_TRIANGLES without indices: triangle i is vertices 3i, 3i + 1 and
-// 3i + 2, provoked by the last) whose vertices pass 1 makes itself, a few hundred at a time
+// 3i + 2, provoked by the last) whose vertices pass 1 makes itself, a thousand triangles at a time
 // into arrays of its own that stay in the cache while their triangles are prepared, instead
 // of reading the draw's window vertices back from memory. make(first, last, codes, window)
 // writes the codes and window vertices of vertices [first, last) to codes[0..] and
