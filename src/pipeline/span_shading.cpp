@@ -13,6 +13,7 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <type_traits>
 
 #include "pipeline/span_shading.hpp"
 #include "shade/lighting_lanes-inl.hpp"
@@ -503,17 +504,26 @@ HWY_INLINE std::uint64_t shade_spans_as(const SpanState& state, const SpanTriang
   return passed;
 }
 
-std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Span* spans,
-                         std::size_t count, const SpanTarget& target) {
-  switch (t.shading) {  // one loop for each shading: no shading branch in its blocks
+// body(shading) with the triangle's shading as a compile-time constant: one loop for each
+// shading, with no shading branch in its blocks.
+template <class Body>
+HWY_INLINE std::uint64_t with_shading(SpanShading shading, Body&& body) {
+  switch (shading) {
     case SpanShading::Flat:
-      return shade_spans_as<SpanShading::Flat>(state, t, spans, count, target);
+      return body(std::integral_constant<SpanShading, SpanShading::Flat>{});
     case SpanShading::Gouraud:
-      return shade_spans_as<SpanShading::Gouraud>(state, t, spans, count, target);
+      return body(std::integral_constant<SpanShading, SpanShading::Gouraud>{});
     case SpanShading::Phong:
       break;
   }
-  return shade_spans_as<SpanShading::Phong>(state, t, spans, count, target);
+  return body(std::integral_constant<SpanShading, SpanShading::Phong>{});
+}
+
+std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Span* spans,
+                         std::size_t count, const SpanTarget& target) {
+  return with_shading(t.shading, [&](auto shading) {
+    return shade_spans_as<decltype(shading)::value>(state, t, spans, count, target);
+  });
 }
 
 // ShadeSmallTriangle for a triangle shaded as kShading.
@@ -613,15 +623,9 @@ HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const S
 std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
                                  const SmallTriangleEdges& e, const SpanTarget& target,
                                  std::uint64_t* fragments) {
-  switch (t.shading) {
-    case SpanShading::Flat:
-      return shade_small_triangle_as<SpanShading::Flat>(state, t, e, target, fragments);
-    case SpanShading::Gouraud:
-      return shade_small_triangle_as<SpanShading::Gouraud>(state, t, e, target, fragments);
-    case SpanShading::Phong:
-      break;
-  }
-  return shade_small_triangle_as<SpanShading::Phong>(state, t, e, target, fragments);
+  return with_shading(t.shading, [&](auto shading) {
+    return shade_small_triangle_as<decltype(shading)::value>(state, t, e, target, fragments);
+  });
 }
 
 }  // namespace softgl::pipeline::HWY_NAMESPACE
