@@ -63,6 +63,12 @@ struct DrawContext : DrawConstants {
   std::vector<ClipVertex> clipped;              // scratch for the clipper
   std::array<WindowVertex, 16> clipped_window;  // scratch: a clipped polygon's window vertices
   textbook::ScanlineFiller scanline_filler;     // the ET and AET, reused by every triangle
+  // The span loop's Phong pixels waiting for their lighting (span_shading.hpp): lit after
+  // each triangle, or, where keep_phong_queue is set (a tile of a tiled draw), when a vector
+  // fills and by flush_phong_queue before any other colour write of the context and at its
+  // end.
+  PhongQueue phong_queue;
+  bool keep_phong_queue = false;
 };
 
 // Perspective division and viewport transform (softgl::to_window, core/vertex.hpp).

@@ -89,6 +89,8 @@ void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle);
 // The prepared fragment's depth test and writes, as the span loop makes them (its pixel lies
 // in ctx.tile_rect).
 void draw_prepared_fragment(DrawContext& ctx, const PreparedFragment& fragment);
+// Lights and writes the Phong pixels the context's span loop queued (DrawContext::phong_queue).
+void flush_phong_queue(DrawContext& ctx);
 // `back_facing`: the line or point is an edge or vertex of a back-facing polygon drawn with
 // glPolygonMode(GL_LINE / GL_POINT), and takes the back colours of two-sided lighting.
 void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,

@@ -140,23 +140,24 @@ HWY_INLINE Vec3Lanes interpolate3(const FloatVec weights[3], const float* v) {
   return r;
 }
 
-// shade_phong + evaluate_lighting for the state LightingConstants covers, packed to RGBA8.
-HWY_INLINE hn::Vec<PixelTag> phong_color(const SpanState& state, const SpanTriangle& t,
-                                         const FloatVec perspective[3]) {
+// shade_phong + evaluate_lighting for the state LightingConstants covers, packed to RGBA8, at
+// the interpolated eye `point` and `normal` of pixels of one side (SpanTriangle::side,
+// flip_normal).
+HWY_INLINE hn::Vec<PixelTag> phong_color(const SpanState& state, std::uint8_t side_lit,
+                                         bool flip_normal, const Vec3Lanes& point,
+                                         Vec3Lanes normal) {
   const FloatTag df;
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
   const shade::LightingConstants& lighting = *state.lighting;
-  const shade::ConstantSide& side = lighting.sides[t.side];
-  const Vec3Lanes point = interpolate3(perspective, t.vertex_values);
+  const shade::ConstantSide& side = lighting.sides[side_lit];
   // The interpolated normal renormalised; (0, 0, 1) where it is zero; flipped for the back.
-  Vec3Lanes normal = interpolate3(perspective, t.vertex_values + SpanTriangle::kEyeNormals);
   const FloatVec length = hn::Sqrt(lanes::dot3(normal, normal));
   const FloatMask has_length = length > zero;
   const FloatVec inv_length = hn::Div(one, length);
   normal.x = hn::IfThenElseZero(has_length, hn::Mul(normal.x, inv_length));
   normal.y = hn::IfThenElseZero(has_length, hn::Mul(normal.y, inv_length));
   normal.z = hn::IfThenElse(has_length, hn::Mul(normal.z, inv_length), one);
-  if (t.flip_normal) normal = lanes::scale3(normal, hn::Set(df, -1.0f));
+  if (flip_normal) normal = lanes::scale3(normal, hn::Set(df, -1.0f));
   FloatVec sum[3];
   lanes::light_sum(lighting, side, point, normal, lanes::to_viewer_lanes(lighting, point), sum);
   hn::Vec<PixelTag> packed = hn::ShiftLeftSame(channel_bits(hn::Set(df, side.alpha)), 24);
@@ -233,12 +234,12 @@ HWY_INLINE FloatVec lane_depth(const SpanState& state, const BlockConstants& c,
 #endif
 }
 
-// The packed RGBA8 colour of the lanes, shaded as kShading (the triangle's `shading`).
+// The packed RGBA8 colour of the lanes, shaded as kShading (the triangle's `shading`): flat
+// or Gouraud (Phong pixels are queued instead: queue_phong_lanes).
 template <SpanShading kShading>
-HWY_INLINE hn::Vec<PixelTag> lane_color(const SpanState& state, const SpanTriangle& t,
-                                        const BlockConstants& c, const FloatVec perspective[3]) {
+HWY_INLINE hn::Vec<PixelTag> lane_color(const BlockConstants& c, const FloatVec perspective[3]) {
+  static_assert(kShading != SpanShading::Phong);
   const PixelTag du;
-  if constexpr (kShading == SpanShading::Phong) return phong_color(state, t, perspective);
   if constexpr (kShading == SpanShading::Flat) return c.flat_color;
   hn::Vec<PixelTag> packed = hn::Zero(du);
   for (int ch = 0; ch < 4; ++ch) {
@@ -251,15 +252,103 @@ HWY_INLINE hn::Vec<PixelTag> lane_color(const SpanState& state, const SpanTriang
   return packed;
 }
 
+// Phong's queue (PhongQueue, span_shading.hpp). Its arrays hold twice the lane count: fewer
+// than the lane count between calls, plus one vector's worth queued.
+static_assert(2 * hn::MaxLanes(FloatTag()) <= kPhongQueueCapacity);
+
+// Writes the lanes of `v` that `mask` selects to p[0..], in order, and returns how many;
+// may write up to the lane count. Eight lanes (AVX2) through kCompressTable, others through
+// Highway's CompressStore.
+template <class D>
+HWY_INLINE std::size_t compress_lanes(D d, hn::Vec<D> v, hn::Mask<D> mask, hn::TFromD<D>* p) {
+  if constexpr (hn::MaxLanes(D()) == 8) {
+    const hn::RebindToUnsigned<D> du;
+    std::uint8_t bits = 0;
+    hn::StoreMaskBits(d, mask, &bits);
+    const auto shifts = hn::Mul(hn::Iota(du, 0), hn::Set(du, 4u));
+    const auto indices =
+        hn::And(hn::Shr(hn::Set(du, kCompressTable[bits]), shifts), hn::Set(du, 15u));
+    hn::StoreU(hn::TableLookupLanes(v, hn::IndicesFromVec(d, indices)), d, p);
+    return static_cast<std::size_t>(__builtin_popcount(bits));
+  } else {
+    return hn::CompressStore(v, mask, d, p);
+  }
+}
+
+// Lights the first `n` (at most the lane count) queued pixels and writes their colours;
+// removes the lane count's worth from the queue.
+HWY_INLINE void light_queued(const SpanState& state, PhongQueue& q, std::size_t n,
+                             std::uint32_t* color) {
+  const FloatTag df;
+  const PixelTag du;
+  const std::size_t lanes = hn::Lanes(df);
+  for (std::size_t i = n; i < lanes; ++i) {  // lanes past the queue: lit, never written
+    for (int k = 0; k < 3; ++k) q.point[k][i] = q.normal[k][i] = 0.0f;
+  }
+  const Vec3Lanes point{hn::Load(df, q.point[0]), hn::Load(df, q.point[1]),
+                        hn::Load(df, q.point[2])};
+  const Vec3Lanes normal{hn::Load(df, q.normal[0]), hn::Load(df, q.normal[1]),
+                         hn::Load(df, q.normal[2])};
+  HWY_ALIGN std::uint32_t packed[hn::MaxLanes(du)];
+  hn::Store(phong_color(state, q.side, q.flip_normal, point, normal), du, packed);
+  const std::uint32_t mask = state.write_mask;
+  for (std::size_t i = 0; i < n; ++i) {  // in queue order: a later write of a pixel wins
+    std::uint32_t& pixel = color[q.pixel[i]];
+    pixel = mask == 0xFFFFFFFFu ? packed[i] : (pixel & ~mask) | (packed[i] & mask);
+  }
+  if (q.count <= lanes) {
+    q.count = 0;
+    return;
+  }
+  q.count -= lanes;
+  for (int k = 0; k < 3; ++k) {
+    hn::Store(hn::Load(df, q.point[k] + lanes), df, q.point[k]);
+    hn::Store(hn::Load(df, q.normal[k] + lanes), df, q.normal[k]);
+  }
+  hn::Store(hn::Load(du, q.pixel + lanes), du, q.pixel);
+}
+
+// Makes the queue take the pixels of triangle t: a queue of the other side is lit first.
+HWY_INLINE void queue_side_of(const SpanState& state, const SpanTriangle& t, PhongQueue& q,
+                              std::uint32_t* color) {
+  if (q.side == t.side && q.flip_normal == t.flip_normal) return;
+  if (q.count > 0) light_queued(state, q, q.count, color);
+  q.side = t.side;
+  q.flip_normal = t.flip_normal;
+}
+
+// Queues the lanes of `pass` at colour-buffer indices `pixel`: the eye position and normal
+// of triangle t interpolated with the lanes' perspective weights (as shade_phong
+// interpolates them); lights a vector when the queue holds one. Returns how many it queued.
+HWY_INLINE std::size_t queue_phong_lanes(const SpanState& state, const SpanTriangle& t,
+                                         const FloatVec perspective[3], FloatMask pass,
+                                         hn::Vec<PixelTag> pixel, PhongQueue& q,
+                                         std::uint32_t* color) {
+  const FloatTag df;
+  const PixelTag du;
+  const Vec3Lanes point = interpolate3(perspective, t.vertex_values);
+  const Vec3Lanes normal = interpolate3(perspective, t.vertex_values + SpanTriangle::kEyeNormals);
+  const FloatVec* values[6] = {&point.x, &point.y, &point.z, &normal.x, &normal.y, &normal.z};
+  float* queued[6] = {q.point[0], q.point[1], q.point[2], q.normal[0], q.normal[1], q.normal[2]};
+  for (int k = 0; k < 6; ++k) compress_lanes(df, *values[k], pass, queued[k] + q.count);
+  const std::size_t added = compress_lanes(du, pixel, hn::RebindMask(du, pass), q.pixel + q.count);
+  q.count += added;
+  if (q.count >= hn::Lanes(df)) light_queued(state, q, hn::Lanes(df), color);
+  return added;
+}
+
 // One block of lanes of row y from column x: the `covered` lanes weighted, depth-tested,
-// shaded and written. `row` holds the weights' row parts (WeightPlanes::row_part) of y;
-// `whole_block`: the block lies in the writable columns (SpanTarget). Returns how many lanes
-// passed the depth test.
+// shaded and written (Phong: queued, `queue` lit into `color`, the target's colour buffer;
+// with `write_full_blocks`, when the queue holds none of an earlier triangle's pixels, a whole
+// block whose every lane passes is lit and written at once). `row` holds the weights' row parts
+// (WeightPlanes::row_part) of y; `whole_block`: the block lies in the writable columns
+// (SpanTarget). Returns how many lanes passed the depth test.
 template <SpanShading kShading>
 HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t,
                                    const BlockConstants& c, const FloatVec row[3], int x,
                                    FloatMask covered, bool whole_block, std::uint32_t* color_row,
-                                   float* depth_row) {
+                                   float* depth_row, PhongQueue* queue, std::uint32_t* color,
+                                   bool write_full_blocks) {
   const FloatTag df;
   const PixelTag du;
   FloatVec screen[3], perspective[3];
@@ -277,27 +366,42 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
       hn::BlendedStore(quantised, pass, df, depth_row + x);
     }
   }
-  // Hidden blocks skip Phong's lighting; for flat and Gouraud the branch costs more than the
-  // shading it would skip.
-  if (kShading == SpanShading::Phong && hn::AllFalse(df, pass)) return 0;
-  hn::Vec<PixelTag> packed = lane_color<kShading>(state, t, c, perspective);
-  const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
-  // A whole block is read, blended and written whole, as its depth is: AVX2's masked store
-  // (vpmaskmovd) is slow on AMD (layers flat, 2 threads: 49.8 -> 27.7 ms, min of 6 runs).
-  if (whole_block) {
-    const hn::Vec<PixelTag> old = hn::LoadU(du, color_row + x);
+  if constexpr (kShading == SpanShading::Phong) {  // hidden blocks queue nothing
+    if (hn::AllFalse(df, pass)) return 0;
+    if (write_full_blocks && whole_block && hn::AllTrue(df, pass)) {  // lit now: no lane idle
+      hn::Vec<PixelTag> packed =
+          phong_color(state, t.side, t.flip_normal, interpolate3(perspective, t.vertex_values),
+                      interpolate3(perspective, t.vertex_values + SpanTriangle::kEyeNormals));
+      if (state.write_mask != 0xFFFFFFFFu) {
+        const hn::Vec<PixelTag> old = hn::LoadU(du, color_row + x);
+        packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
+      }
+      hn::StoreU(packed, du, color_row + x);
+      return hn::Lanes(df);
+    }
+    const auto first =
+        static_cast<std::uint32_t>(color_row - color) + static_cast<std::uint32_t>(x);
+    return queue_phong_lanes(state, t, perspective, pass, hn::Iota(du, first), *queue, color);
+  } else {  // hidden blocks too: the branch would cost more than the shading it skips
+    hn::Vec<PixelTag> packed = lane_color<kShading>(c, perspective);
+    const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
+    // A whole block is read, blended and written whole, as its depth is: AVX2's masked store
+    // (vpmaskmovd) is slow on AMD (layers flat, 2 threads: 49.8 -> 27.7 ms, min of 6 runs).
+    if (whole_block) {
+      const hn::Vec<PixelTag> old = hn::LoadU(du, color_row + x);
+      if (state.write_mask != 0xFFFFFFFFu) {
+        packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
+      }
+      hn::StoreU(hn::IfThenElse(write, packed, old), du, color_row + x);
+      return hn::CountTrue(df, pass);
+    }
     if (state.write_mask != 0xFFFFFFFFu) {
+      const hn::Vec<PixelTag> old = hn::MaskedLoad(write, du, color_row + x);
       packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
     }
-    hn::StoreU(hn::IfThenElse(write, packed, old), du, color_row + x);
+    hn::BlendedStore(packed, write, du, color_row + x);
     return hn::CountTrue(df, pass);
   }
-  if (state.write_mask != 0xFFFFFFFFu) {
-    const hn::Vec<PixelTag> old = hn::MaskedLoad(write, du, color_row + x);
-    packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
-  }
-  hn::BlendedStore(packed, write, du, color_row + x);
-  return hn::CountTrue(df, pass);
 }
 
 // Stamps of small triangles: 4 columns by lanes / 4 rows, lane i at (x + i % 4, y + i / 4),
@@ -353,67 +457,6 @@ HWY_INLINE void store_stamp(D d, hn::Vec<D> v, T* p, std::size_t row_length) {
 #endif
 }
 
-// Phong's lighting is most of a small triangle's time, and a stamp holds few of its pixels:
-// the lanes of each stamp that pass the depth test are queued instead — their perspective
-// weights and pixel — and lit a whole vector at a time (light_queued), not a stamp at a
-// time (bunny, 1920x1080: 97k stamps lit a frame, 50k vectors queued). Lanes are lit
-// independently, so each pixel gets the bits it would have got in its stamp.
-constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
-struct PhongQueue {
-  HWY_ALIGN float weights[3][2 * kMaxLanes];
-  HWY_ALIGN std::uint32_t pixel[2 * kMaxLanes];  // y * color_row_length + x
-  std::size_t count = 0;                         // below the lane count between stamps
-};
-
-// Lights the first `n` (at most the lane count) queued pixels and writes their colours;
-// removes the lane count's worth from the queue.
-HWY_INLINE void light_queued(const SpanState& state, const SpanTriangle& t, PhongQueue& q,
-                             std::size_t n, std::uint32_t* color) {
-  const FloatTag df;
-  const PixelTag du;
-  const std::size_t lanes = hn::Lanes(df);
-  for (std::size_t i = n; i < lanes; ++i) {  // lanes past the queue: lit, never written
-    for (int k = 0; k < 3; ++k) q.weights[k][i] = 0.0f;
-  }
-  FloatVec perspective[3];
-  for (int k = 0; k < 3; ++k) perspective[k] = hn::Load(df, q.weights[k]);
-  HWY_ALIGN std::uint32_t packed[kMaxLanes];
-  hn::Store(phong_color(state, t, perspective), du, packed);
-  const std::uint32_t mask = state.write_mask;
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t& pixel = color[q.pixel[i]];
-    pixel = mask == 0xFFFFFFFFu ? packed[i] : (pixel & ~mask) | (packed[i] & mask);
-  }
-  if (q.count <= lanes) {
-    q.count = 0;
-    return;
-  }
-  q.count -= lanes;
-  for (int k = 0; k < 3; ++k) {
-    hn::Store(hn::Load(df, q.weights[k] + lanes), df, q.weights[k]);
-  }
-  hn::Store(hn::Load(du, q.pixel + lanes), du, q.pixel);
-}
-
-// Writes the lanes of `v` that `mask` selects to p[0..], in order, and returns how many;
-// may write up to the lane count. Eight lanes (AVX2) through kCompressTable, others through
-// Highway's CompressStore.
-template <class D>
-HWY_INLINE std::size_t compress_lanes(D d, hn::Vec<D> v, hn::Mask<D> mask, hn::TFromD<D>* p) {
-  if constexpr (hn::MaxLanes(D()) == 8) {
-    const hn::RebindToUnsigned<D> du;
-    std::uint8_t bits = 0;
-    hn::StoreMaskBits(d, mask, &bits);
-    const auto shifts = hn::Mul(hn::Iota(du, 0), hn::Set(du, 4u));
-    const auto indices =
-        hn::And(hn::Shr(hn::Set(du, kCompressTable[bits]), shifts), hn::Set(du, 15u));
-    hn::StoreU(hn::TableLookupLanes(v, hn::IndicesFromVec(d, indices)), d, p);
-    return static_cast<std::size_t>(__builtin_popcount(bits));
-  } else {
-    return hn::CompressStore(v, mask, d, p);
-  }
-}
-
 template <SpanShading kShading>
 HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t,
                                    const BlockConstants& c, const StampConstants& stamp, int x,
@@ -450,21 +493,18 @@ HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t
                 static_cast<std::int32_t>(static_cast<std::size_t>(y) * target.color_row_length +
                                           static_cast<std::size_t>(x))),
         hn::Add(hn::Mul(stamp.row, row_length), stamp.column));
-    for (int k = 0; k < 3; ++k) {
-      compress_lanes(df, perspective[k], pass, queue->weights[k] + queue->count);
+    return queue_phong_lanes(state, t, perspective, pass, hn::BitCast(du, pixel), *queue,
+                             target.color);
+  } else {
+    hn::Vec<PixelTag> packed = lane_color<kShading>(c, perspective);
+    const hn::Vec<PixelTag> old = load_stamp(du, color, target.color_row_length);
+    if (state.write_mask != 0xFFFFFFFFu) {
+      packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
     }
-    queue->count += compress_lanes(du, hn::BitCast(du, pixel), hn::RebindMask(du, pass),
-                                   queue->pixel + queue->count);
+    store_stamp(du, hn::IfThenElse(hn::RebindMask(du, pass), packed, old), color,
+                target.color_row_length);
     return hn::CountTrue(df, pass);
   }
-  hn::Vec<PixelTag> packed = lane_color<kShading>(state, t, c, perspective);
-  const hn::Vec<PixelTag> old = load_stamp(du, color, target.color_row_length);
-  if (state.write_mask != 0xFFFFFFFFu) {
-    packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
-  }
-  store_stamp(du, hn::IfThenElse(hn::RebindMask(du, pass), packed, old), color,
-              target.color_row_length);
-  return hn::CountTrue(df, pass);
 }
 
 // The block of lanes holding column x: blocks start at multiples of the lane count
@@ -477,10 +517,15 @@ HWY_INLINE int block_start(int x, std::size_t lanes) {
 template <SpanShading kShading>
 HWY_INLINE std::uint64_t shade_spans_as(const SpanState& state, const SpanTriangle& t,
                                         const Span* spans, std::size_t count,
-                                        const SpanTarget& target) {
+                                        const SpanTarget& target, PhongQueue* queue) {
   const FloatTag df;
   const std::size_t lanes = hn::Lanes(df);
   const BlockConstants c = block_constants(state, t);
+  if constexpr (kShading == SpanShading::Phong) {
+    // Full blocks are written at once: none of an earlier triangle's pixels may wait.
+    if (queue->count > 0) light_queued(state, *queue, queue->count, target.color);
+    queue_side_of(state, t, *queue, target.color);
+  }
   std::uint64_t passed = 0;
   for (std::size_t n = 0; n < count; ++n) {
     const Span& span = spans[n];
@@ -497,8 +542,8 @@ HWY_INLINE std::uint64_t shade_spans_as(const SpanState& state, const SpanTriang
                      hn::FirstN(df, static_cast<std::size_t>(span.x_end - x)));
       const bool whole_block =
           x >= target.writable_x0 && x + static_cast<int>(lanes) <= target.writable_x1;
-      passed +=
-          shade_block<kShading>(state, t, c, row, x, covered, whole_block, color_row, depth_row);
+      passed += shade_block<kShading>(state, t, c, row, x, covered, whole_block, color_row,
+                                      depth_row, queue, target.color, true);
     }
   }
   return passed;
@@ -520,9 +565,9 @@ HWY_INLINE std::uint64_t with_shading(SpanShading shading, Body&& body) {
 }
 
 std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Span* spans,
-                         std::size_t count, const SpanTarget& target) {
+                         std::size_t count, const SpanTarget& target, PhongQueue* queue) {
   return with_shading(t.shading, [&](auto shading) {
-    return shade_spans_as<decltype(shading)::value>(state, t, spans, count, target);
+    return shade_spans_as<decltype(shading)::value>(state, t, spans, count, target, queue);
   });
 }
 
@@ -530,12 +575,13 @@ std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Sp
 template <SpanShading kShading>
 HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const SpanTriangle& t,
                                                  const SmallTriangleEdges& e,
-                                                 const SpanTarget& target,
-                                                 std::uint64_t* fragments) {
+                                                 const SpanTarget& target, std::uint64_t* fragments,
+                                                 PhongQueue* queue) {
   const FloatTag df;
   const Int32Tag di;
   const std::size_t lanes = hn::Lanes(df);
   const BlockConstants c = block_constants(state, t);
+  if constexpr (kShading == SpanShading::Phong) queue_side_of(state, t, *queue, target.color);
   const hn::Vec<Int32Tag> lane = hn::Iota(di, 0);
   hn::Vec<Int32Tag> step_x[3];
   for (int i = 0; i < 3; ++i) step_x[i] = hn::Set(di, e.step_x[i]);
@@ -551,8 +597,6 @@ HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const S
   if (lanes >= 8 && e.x0 >= target.writable_x0 && stamps_x1 <= target.writable_x1 &&
       e.y0 >= target.writable_y0 && stamps_y1 <= target.writable_y1) {
     const StampConstants stamp = stamp_constants();
-    PhongQueue phong_queue;
-    PhongQueue* queue = kShading == SpanShading::Phong ? &phong_queue : nullptr;
     hn::Vec<Int32Tag> step_y[3];
     for (int i = 0; i < 3; ++i) step_y[i] = hn::Set(di, e.step_y[i]);
     for (int y = e.y0; y < e.y1; y += stamp_rows) {
@@ -576,13 +620,7 @@ HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const S
             state, t, c, stamp, x, y, covered, target,
             target.color + static_cast<std::size_t>(y) * target.color_row_length + x,
             target.depth + static_cast<std::size_t>(y) * target.depth_row_length + x, queue);
-        if (queue != nullptr && queue->count >= lanes) {
-          light_queued(state, t, *queue, lanes, target.color);
-        }
       }
-    }
-    if (queue != nullptr && queue->count > 0) {
-      light_queued(state, t, *queue, queue->count, target.color);
     }
     *fragments = generated;
     return passed;
@@ -611,8 +649,8 @@ HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const S
       generated += hn::CountTrue(df, covered);
       const bool whole_block =
           x >= target.writable_x0 && x + static_cast<int>(lanes) <= target.writable_x1;
-      passed +=
-          shade_block<kShading>(state, t, c, row, x, covered, whole_block, color_row, depth_row);
+      passed += shade_block<kShading>(state, t, c, row, x, covered, whole_block, color_row,
+                                      depth_row, queue, target.color, false);
     }
     for (int i = 0; i < 3; ++i) row_edge[i] += e.step_y[i];
   }
@@ -622,10 +660,15 @@ HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const S
 
 std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
                                  const SmallTriangleEdges& e, const SpanTarget& target,
-                                 std::uint64_t* fragments) {
+                                 std::uint64_t* fragments, PhongQueue* queue) {
   return with_shading(t.shading, [&](auto shading) {
-    return shade_small_triangle_as<decltype(shading)::value>(state, t, e, target, fragments);
+    return shade_small_triangle_as<decltype(shading)::value>(state, t, e, target, fragments, queue);
   });
+}
+
+void FlushPhongQueue(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {
+  const std::size_t lanes = hn::Lanes(FloatTag());
+  while (queue.count > 0) light_queued(state, queue, std::min(queue.count, lanes), color);
 }
 
 }  // namespace softgl::pipeline::HWY_NAMESPACE
@@ -636,16 +679,22 @@ namespace softgl::pipeline {
 
 HWY_EXPORT(ShadeSpans);
 HWY_EXPORT(ShadeSmallTriangle);
+HWY_EXPORT(FlushPhongQueue);
 
 std::uint64_t shade_spans(const SpanState& state, const SpanTriangle& triangle, const Span* spans,
-                          std::size_t count, const SpanTarget& target) {
-  return HWY_DYNAMIC_DISPATCH(ShadeSpans)(state, triangle, spans, count, target);
+                          std::size_t count, const SpanTarget& target, PhongQueue* phong_queue) {
+  return HWY_DYNAMIC_DISPATCH(ShadeSpans)(state, triangle, spans, count, target, phong_queue);
 }
 
 std::uint64_t shade_small_triangle(const SpanState& state, const SpanTriangle& triangle,
                                    const SmallTriangleEdges& edges, const SpanTarget& target,
-                                   std::uint64_t* fragments) {
-  return HWY_DYNAMIC_DISPATCH(ShadeSmallTriangle)(state, triangle, edges, target, fragments);
+                                   std::uint64_t* fragments, PhongQueue* phong_queue) {
+  return HWY_DYNAMIC_DISPATCH(ShadeSmallTriangle)(state, triangle, edges, target, fragments,
+                                                  phong_queue);
+}
+
+void flush_phong_queue(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {
+  if (queue.count > 0) HWY_DYNAMIC_DISPATCH(FlushPhongQueue)(state, queue, color);
 }
 
 }  // namespace softgl::pipeline

@@ -92,16 +92,41 @@ struct SmallTriangleEdges {
   std::int32_t origin[3] = {}, step_x[3] = {}, step_y[3] = {};
 };
 
+// Phong's lighting is most of a lit pixel's time, and one triangle's pixels rarely fill whole
+// vectors of lanes (a small triangle's stamps, the ends of a row's run): the loop queues each
+// pixel that passes the depth test — its interpolated eye position and normal, and its index
+// in the colour buffer — and lights the queue a whole vector at a time, across triangles,
+// writing the colours in the order the pixels were queued. Lanes are lit independently, so
+// each pixel gets the bits it would have got lit alone; a later triangle's pixel queued after
+// an earlier one's at the same place is written after it, as drawing in order writes it. The
+// depth is written when the pixel is queued; only the colour waits. The queue holds pixels of
+// one side (`side`, `flip_normal`: SpanTriangle's) and of one draw's SpanState; whoever keeps
+// it across triangles flushes it (flush_phong_queue) before any other write of the colour
+// buffer it points into, and at the end.
+inline constexpr std::size_t kPhongQueueCapacity = 128;  // twice the widest target's lanes
+struct PhongQueue {
+  std::size_t count = 0;  // below the lane count between triangles
+  std::uint8_t side = 0;
+  bool flip_normal = false;
+  alignas(64) float point[3][kPhongQueueCapacity];
+  alignas(64) float normal[3][kPhongQueueCapacity];
+  alignas(64) std::uint32_t pixel[kPhongQueueCapacity];  // y * color_row_length + x
+};
+
+// Lights and writes every pixel in `queue` into `color` (SpanTarget::color); empties it.
+void flush_phong_queue(const SpanState& state, PhongQueue& queue, std::uint32_t* color);
+
 // Shades every covered pixel of a small triangle: the same pixels, with the same values, as
 // shade_spans on its runs. Returns how many passed the depth test; *fragments: how many were
-// covered.
+// covered. A Phong triangle's pixels join `phong_queue` (not null for Phong), lit when it
+// fills, its last ones left queued.
 std::uint64_t shade_small_triangle(const SpanState& state, const SpanTriangle& triangle,
                                    const SmallTriangleEdges& edges, const SpanTarget& target,
-                                   std::uint64_t* fragments);
+                                   std::uint64_t* fragments, PhongQueue* phong_queue);
 
 // Shades every pixel of `spans` (the runs of one triangle). Returns how many passed the depth
-// test.
+// test. Phong pixels join `phong_queue` as in shade_small_triangle.
 std::uint64_t shade_spans(const SpanState& state, const SpanTriangle& triangle, const Span* spans,
-                          std::size_t count, const SpanTarget& target);
+                          std::size_t count, const SpanTarget& target, PhongQueue* phong_queue);
 
 }  // namespace softgl::pipeline

@@ -336,6 +336,9 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       }
       if (tile_clear.any()) ctx.target.apply_clear(tile_clear, t.tile_rect);
       if (!touched) continue;  // nothing to draw; a pending depth stays pending
+      // Phong pixels are lit a vector at a time across the tile's triangles; whatever else
+      // writes the tile's colours flushes them first (DrawContext::phong_queue).
+      t.keep_phong_queue = true;
       for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         const std::vector<std::uint32_t>& bin = bins.bin(chunk, tile);
         for (std::size_t k = 0; k < bin.size(); ++k) {
@@ -347,6 +350,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
             draw_prepared_triangle(t, records[chunk][entry & ~kRecordBit]);
             continue;
           }
+          flush_phong_queue(t);  // (no Phong triangle makes fragments; a primitive may)
           if (entry & kFragmentBit) {
             draw_prepared_fragment(t, fragments[chunk][entry & ~kFragmentBit]);
             continue;
@@ -355,6 +359,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           dispatch(t, vertices, codes, primitives[entry]);
         }
       }
+      flush_phong_queue(t);
     }
   });
 

@@ -215,8 +215,9 @@ void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const
     }
     std::uint64_t fragments = 0;
     ctx.stats.fragments_passed_depth +=
-        shade_small_triangle(ctx.span_state, s, edges, target, &fragments);
+        shade_small_triangle(ctx.span_state, s, edges, target, &fragments, &ctx.phong_queue);
     ctx.stats.fragments_generated += fragments;
+    if (!ctx.keep_phong_queue) flush_phong_queue(ctx);
     return;
   }
   std::vector<Span>& spans = ctx.spans;
@@ -234,7 +235,8 @@ void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const
   if (spans.empty()) return;
   ctx.stats.fragments_generated += fragments;
   ctx.stats.fragments_passed_depth +=
-      shade_spans(ctx.span_state, s, spans.data(), spans.size(), target);
+      shade_spans(ctx.span_state, s, spans.data(), spans.size(), target, &ctx.phong_queue);
+  if (!ctx.keep_phong_queue) flush_phong_queue(ctx);
 }
 
 void fill_triangle_spans(DrawContext& ctx, const raster::TriangleSetup& t, SpanTriangle& s) {
@@ -569,6 +571,10 @@ void draw_prepared_fragment(DrawContext& ctx, const PreparedFragment& fragment) 
       ctx.target.color_data()[y * static_cast<std::size_t>(ctx.target.row_length()) + x];
   const std::uint32_t mask = state.write_mask;
   pixel = (pixel & ~mask) | (fragment.color & mask);
+}
+
+void flush_phong_queue(DrawContext& ctx) {
+  flush_phong_queue(ctx.span_state, ctx.phong_queue, ctx.target.color_data());
 }
 
 void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle) {

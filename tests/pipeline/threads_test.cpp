@@ -240,18 +240,85 @@ Scene tiny_scene(std::uint32_t seed, int width, int height) {
   return s;
 }
 
-TEST(Threads, TinyTrianglesShadedWhilePreparedAreTheSerialLoops) {
+// The scenes scene_of(seed, 300, 200) for seeds 0..seeds-1 on 1, 2 and 8 threads against the
+// serial loop; each must generate more than `least_generated` fragments.
+template <class SceneOf>
+void expect_tiles_draw_the_serial_loops(SceneOf scene_of, std::uint32_t seeds,
+                                        std::uint64_t least_generated) {
   constexpr int kWidth = 300, kHeight = 200;
-  for (std::uint32_t seed = 0; seed < 28; ++seed) {
+  for (std::uint32_t seed = 0; seed < seeds; ++seed) {
     SCOPED_TRACE(seed);
-    const Scene scene = tiny_scene(seed, kWidth, kHeight);
+    const Scene scene = scene_of(seed, kWidth, kHeight);
     const Result serial = render(scene, 0, kWidth, kHeight);
-    ASSERT_GT(serial.stats.fragments_generated, 500u) << "the scene draws little";
+    ASSERT_GT(serial.stats.fragments_generated, least_generated) << "the scene draws little";
     for (const int threads : {1, 2, 8}) {
       SCOPED_TRACE(threads);
       expect_same(serial, render(scene, threads, kWidth, kHeight));
     }
   }
+}
+
+TEST(Threads, TinyTrianglesShadedWhilePreparedAreTheSerialLoops) {
+  expect_tiles_draw_the_serial_loops(tiny_scene, 28, 500);
+}
+
+// Phong triangles through the span loop, which a tile lights a vector of queued pixels at a
+// time across its triangles (PhongQueue) and the serial loop after each triangle: small ones
+// (stamps) and large ones (runs: full blocks written at once, the rest queued) overlapping
+// under depth functions that let later triangles overwrite earlier ones' queued pixels, both
+// facings under two-sided lighting (the queue changes side), colour masks, back faces drawn
+// as outlines, and in a third of the scenes a triangle to clip, drawn by the tile's general
+// path between queued ones.
+Scene phong_scene(std::uint32_t seed, int width, int height) {
+  Scene s = tiny_scene(seed, width, height);  // its frustum, light and masks
+  std::mt19937 rng(seed * 104729u + 3u);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), spot(-0.9f, 0.9f);
+  auto chance = [&](float p) { return unit(rng) < p; };
+  s.state.shading = ShadingModel::Phong;
+  s.state.lighting = true;
+  s.state.light.two_sided = chance(0.6f);
+  s.state.light.local_viewer = chance(0.3f);
+  s.state.light.front.shininess = 24.0f;
+  s.state.light.front.specular = glm::vec4(0.8f, 0.7f, 0.6f, 1.0f);
+  s.state.light.back.diffuse = glm::vec4(0.2f, 0.9f, 0.3f, 1.0f);
+  s.state.cull = chance(0.25f) ? CullMode::Back : CullMode::None;
+  const DepthFunc funcs[] = {DepthFunc::Always, DepthFunc::Less, DepthFunc::LessEqual,
+                             DepthFunc::NotEqual};  // Always: every later pixel wins
+  s.state.depth_func = funcs[seed % std::size(funcs)];
+  s.state.polygon_offset_fill = false;
+  // Back faces as lines in some: every triangle takes the tile's general path, filled ones
+  // queued and outlines written between them.
+  if (seed % 5 == 1) s.state.polygon_mode_back = PolygonMode::Line;
+  s.vertices = {};
+  s.texcoords.clear();
+  for (int i = 0; i < 400; ++i) {
+    const float size = chance(0.8f) ? 0.002f + 0.03f * unit(rng) : 0.1f + 0.4f * unit(rng);
+    const glm::vec3 a(spot(rng), spot(rng), 0.5f * spot(rng));
+    const glm::vec3 corners[3] = {a, a + glm::vec3(size, 0.2f * size * spot(rng), 0.3f * size),
+                                  a + glm::vec3(size * spot(rng), size, -0.2f * size)};
+    const bool flip = chance(0.4f);
+    for (int k = 0; k < 3; ++k) {
+      s.vertices.positions.emplace_back(corners[flip ? 2 - k : k], 1.0f);
+      s.vertices.colors.emplace_back(unit(rng), unit(rng), unit(rng), 1.0f);
+      s.vertices.normals.push_back(glm::normalize(glm::vec3(spot(rng), spot(rng), 1.0f)));
+      s.texcoords.emplace_back(0.0f, 0.0f);
+    }
+  }
+  if (seed % 3 == 0) {  // one triangle far beyond the guard band, among the others
+    const glm::vec3 big[3] = {glm::vec3(-0.5f, -0.5f, 0.1f), glm::vec3(900.0f, -0.4f, 0.1f),
+                              glm::vec3(-0.4f, 0.5f, 0.1f)};
+    const auto at = s.vertices.positions.begin() + 3 * 200;
+    s.vertices.positions.insert(
+        at, {glm::vec4(big[0], 1.0f), glm::vec4(big[1], 1.0f), glm::vec4(big[2], 1.0f)});
+    s.vertices.colors.insert(s.vertices.colors.begin(), 3, glm::vec4(1.0f));
+    s.vertices.normals.insert(s.vertices.normals.begin(), 3, glm::vec3(0.0f, 0.0f, 1.0f));
+    s.texcoords.insert(s.texcoords.begin(), 3, glm::vec2(0.0f));
+  }
+  return s;
+}
+
+TEST(Threads, PhongPixelsLitAcrossTrianglesAreTheSerialLoops) {
+  expect_tiles_draw_the_serial_loops(phong_scene, 24, 2000);
 }
 
 TEST(Threads, ClearsDeferredBetweenDrawsAreTheSameOnEveryThreadCount) {
