@@ -350,11 +350,11 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
             draw_prepared_triangle(t, records[chunk][entry & ~kRecordBit]);
             continue;
           }
-          flush_phong_queue(t);  // (no Phong triangle makes fragments; a primitive may)
-          if (entry & kFragmentBit) {
+          if (entry & kFragmentBit) {  // never of a Phong draw: its queue is empty
             draw_prepared_fragment(t, fragments[chunk][entry & ~kFragmentBit]);
             continue;
           }
+          if (t.phong_queue.count > 0) flush_phong_queue(t);  // it may write directly
           t.primitive_stats = owner[entry] == tile ? &tile_stats[tile] : &not_counted;
           dispatch(t, vertices, codes, primitives[entry]);
         }

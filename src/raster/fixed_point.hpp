@@ -39,6 +39,16 @@ inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
+// floor(a / 256) and ceil(a / 256): C++20 defines >> of a negative integer as the
+// arithmetic shift, which is the floor; one instruction where floor_div takes a division by a
+// constant, its remainder and a correction (a tenth of a tiny triangle's setup).
+inline std::int64_t floor_subpixels_to_pixels(std::int64_t a) {
+  return a >> kSubpixelBits;
+}
+inline std::int64_t ceil_subpixels_to_pixels(std::int64_t a) {
+  return -(-a >> kSubpixelBits);
+}
+
 // The fixed-point coordinate of the centre of pixel `i`: (i + 1/2) * 256.
 inline std::int64_t pixel_center_fixed(int i) {
   return static_cast<std::int64_t>(i) * kSubpixelScale + kHalfPixel;

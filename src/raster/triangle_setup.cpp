@@ -7,14 +7,6 @@
 
 namespace softgl::raster {
 
-namespace {
-
-std::int64_t ceil_div(std::int64_t a, std::int64_t b) {
-  return -floor_div(-a, b);
-}
-
-}  // namespace
-
 bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
                     const PixelRect& clip_rect, TriangleSetup& out) {
   out.vertex[0] = &v0;
@@ -50,10 +42,10 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   const std::int64_t max_x = std::max({out.x[0], out.x[1], out.x[2]});
   const std::int64_t min_y = std::min({out.y[0], out.y[1], out.y[2]});
   const std::int64_t max_y = std::max({out.y[0], out.y[1], out.y[2]});
-  const std::int64_t x0 = ceil_div(min_x - kHalfPixel, kSubpixelScale);
-  const std::int64_t x1 = floor_div(max_x - kHalfPixel, kSubpixelScale) + 1;
-  const std::int64_t y0 = ceil_div(min_y - kHalfPixel, kSubpixelScale);
-  const std::int64_t y1 = floor_div(max_y - kHalfPixel, kSubpixelScale) + 1;
+  const std::int64_t x0 = ceil_subpixels_to_pixels(min_x - kHalfPixel);
+  const std::int64_t x1 = floor_subpixels_to_pixels(max_x - kHalfPixel) + 1;
+  const std::int64_t y0 = ceil_subpixels_to_pixels(min_y - kHalfPixel);
+  const std::int64_t y1 = floor_subpixels_to_pixels(max_y - kHalfPixel) + 1;
   out.bounds.x0 = static_cast<int>(std::max<std::int64_t>(x0, clip_rect.x0));
   out.bounds.x1 = static_cast<int>(std::min<std::int64_t>(x1, clip_rect.x1));
   out.bounds.y0 = static_cast<int>(std::max<std::int64_t>(y0, clip_rect.y0));

@@ -1,9 +1,11 @@
 // The snapping of window coordinates to the 1/256-pixel grid: the same integers as
-// std::llround(x * 256), on every float of a wide range around the grid's ties.
+// std::llround(x * 256), on every float of a wide range around the grid's ties; the shifts
+// that take subpixels to whole pixels, against the division.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "raster/fixed_point.hpp"
 
@@ -38,6 +40,22 @@ TEST(SnapToSubpixel, RandomCoordinatesUpToTheSetupLimitRoundAsLlround) {
   for (const float x : {0.0f, -0.0f, 1e-30f, -1e-30f, kMaxWindowCoordinate, -kMaxWindowCoordinate,
                         0.5f / 256.0f, -0.5f / 256.0f}) {
     EXPECT_EQ(snap_to_subpixel(x), reference_snap(x)) << x;
+  }
+}
+
+TEST(SubpixelsToPixels, ShiftsAreTheFloorAndCeilingOfTheDivision) {
+  // Around zero and multiples of 256 on both sides, and up to the setup's range (2^30): a
+  // logical shift, or a truncating division, would fail on the negative ones.
+  std::vector<std::int64_t> values;
+  for (std::int64_t a = -1000; a <= 1000; ++a) values.push_back(a);
+  std::mt19937_64 rng(9);
+  std::uniform_int_distribution<std::int64_t> wide(-(std::int64_t{1} << 30), std::int64_t{1} << 30);
+  for (int i = 0; i < 100000; ++i) values.push_back(wide(rng));
+  for (const std::int64_t a : values) {
+    ASSERT_EQ(floor_subpixels_to_pixels(a), floor_div(a, kSubpixelScale)) << a;
+    ASSERT_EQ(ceil_subpixels_to_pixels(a), -floor_div(-a, kSubpixelScale)) << a;
+    ASSERT_LE(ceil_subpixels_to_pixels(a) * kSubpixelScale - a, kSubpixelScale - 1) << a;
+    ASSERT_GE(ceil_subpixels_to_pixels(a) * kSubpixelScale, a) << a;
   }
 }
 
