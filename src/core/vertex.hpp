@@ -61,7 +61,9 @@ static_assert(sizeof(ClipVertex) == 128 && offsetof(ClipVertex, varyings) == 16 
 //
 // It keeps copies of the varyings the span loop reads (pipeline/span_shading.hpp) in its own
 // cache line: a triangle reads its three window vertices for setup anyway, and the varyings
-// of a mesh's vertices, read in the mesh's order, are another cache miss each away.
+// of a mesh's vertices, read in the mesh's order, are another cache miss each away. The SIMD
+// vertex loop writes the eye position and normal only for draws that read them (Phong's span
+// loop: vertex::ScreenMapping::eye_copies).
 struct alignas(64) WindowVertex {
   glm::vec2 xy{0.0f};  // window coordinates in pixels, y up
   float z = 0.0f;      // window depth in [near, far] of glDepthRange

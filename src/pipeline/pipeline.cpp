@@ -181,7 +181,8 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   // outcodes (the text's Cohen-Sutherland codes, slide 8, in 3D) and, inside the guard band,
   // the window vertex its triangles share.
   const vertex::VertexProcessor vertex_processor(state);
-  const vertex::ScreenMapping mapping{ctx.planes, ctx.viewport, raster::kMaxWindowCoordinate};
+  const vertex::ScreenMapping mapping{ctx.planes, ctx.viewport, raster::kMaxWindowCoordinate,
+                                      ctx.phong != nullptr};
   std::vector<WindowVertex>& window_vertices = buffers.window_vertices;
   const std::size_t elements = stream.indices.empty() ? stream.vertex_count : stream.indices.size();
   const std::size_t primitive_total = assembly::primitive_count(call.primitive, elements);

@@ -179,8 +179,10 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
     std::memcpy(static_cast<void*>(&w.xy), window_xyzw + 4 * i, 4 * sizeof(float));  // xy z 1/w
     w.varyings = out != nullptr ? &out[first + i].varyings : nullptr;
     std::memcpy(static_cast<void*>(&w.front_color), v.front + 4 * i, sizeof(w.front_color));
-    std::memcpy(static_cast<void*>(&w.eye_position), v.position + 3 * i, sizeof(w.eye_position));
-    std::memcpy(static_cast<void*>(&w.eye_normal), v.normal + 3 * i, sizeof(w.eye_normal));
+    if (m.eye_copies) {
+      std::memcpy(static_cast<void*>(&w.eye_position), v.position + 3 * i, sizeof(w.eye_position));
+      std::memcpy(static_cast<void*>(&w.eye_normal), v.normal + 3 * i, sizeof(w.eye_normal));
+    }
   }
 }
 

@@ -46,6 +46,10 @@ struct ScreenMapping {
   // A window vertex with |x| or |y| beyond this is not made (raster::kMaxWindowCoordinate:
   // what float precision lets slip past the clipper near 1e36 must not reach setup).
   float max_window_coordinate = 0.0f;
+  // Whether the window vertex gets its copies of the eye position and normal, which only
+  // Phong's span loop reads (pipeline::span_phong_of); the SIMD loop skips them otherwise,
+  // leaving an earlier draw's values (the scalar path copies them always).
+  bool eye_copies = true;
 };
 
 // Where: codes[i - first] for vertex i and, where that code is windowed, window[i - first],
