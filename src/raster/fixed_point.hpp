@@ -10,6 +10,10 @@
 // coordinate difference) is below 2^51, and int64 holds every value exactly.
 #include <cmath>
 #include <cstdint>
+#include <glm/glm.hpp>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace softgl::raster {
 
@@ -31,6 +35,25 @@ inline constexpr float kMaxWindowCoordinate = 2097152.0f;
 inline std::int64_t snap_to_subpixel(float window_coordinate) {
   const double d = static_cast<double>(window_coordinate) * static_cast<double>(kSubpixelScale);
   return d >= 0.0 ? static_cast<std::int64_t>(d + 0.5) : -static_cast<std::int64_t>(0.5 - d);
+}
+
+// snap_to_subpixel of both coordinates of a window position, the same integers: on x86 in
+// one SSE2 vector of two doubles (the rounding half away from zero as d + copysign(1/2, d),
+// exact for the same reason, truncated by cvttpd2dq: |d| < 2^30 fits 32 bits). A triangle's
+// setup snaps six coordinates; one at a time they were a sixth of its instructions.
+inline void snap_to_subpixel(const glm::vec2& window, std::int64_t& x, std::int64_t& y) {
+#if defined(__SSE2__)
+  static_assert(sizeof(glm::vec2) == 8);  // x and y, one 64-bit load (__m128i may alias)
+  const __m128 xy = _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&window)));
+  const __m128d d = _mm_mul_pd(_mm_cvtps_pd(xy), _mm_set1_pd(static_cast<double>(kSubpixelScale)));
+  const __m128d half = _mm_or_pd(_mm_and_pd(d, _mm_set1_pd(-0.0)), _mm_set1_pd(0.5));
+  const __m128i snapped = _mm_cvttpd_epi32(_mm_add_pd(d, half));
+  x = _mm_cvtsi128_si32(snapped);
+  y = _mm_cvtsi128_si32(_mm_shuffle_epi32(snapped, 1));
+#else
+  x = snap_to_subpixel(window.x);
+  y = snap_to_subpixel(window.y);
+#endif
 }
 
 // floor(a / b) for b > 0, also for negative a (C++ division truncates towards zero).

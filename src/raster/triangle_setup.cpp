@@ -13,8 +13,7 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   out.vertex[1] = &v1;
   out.vertex[2] = &v2;
   for (int i = 0; i < 3; ++i) {
-    out.x[i] = snap_to_subpixel(out.vertex[i]->xy.x);
-    out.y[i] = snap_to_subpixel(out.vertex[i]->xy.y);
+    snap_to_subpixel(out.vertex[i]->xy, out.x[i], out.y[i]);
   }
   std::int64_t area =
       (out.x[1] - out.x[0]) * (out.y[2] - out.y[0]) - (out.y[1] - out.y[0]) * (out.x[2] - out.x[0]);

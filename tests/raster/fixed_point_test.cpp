@@ -1,6 +1,7 @@
 // The snapping of window coordinates to the 1/256-pixel grid: the same integers as
-// std::llround(x * 256), on every float of a wide range around the grid's ties; the shifts
-// that take subpixels to whole pixels, against the division.
+// std::llround(x * 256) (one coordinate, or a position's two at once), on every float of a
+// wide range around the grid's ties; the shifts that take subpixels to whole pixels, against
+// the division.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,6 +17,14 @@ std::int64_t reference_snap(float x) {
   return std::llround(static_cast<double>(x) * static_cast<double>(kSubpixelScale));
 }
 
+// The pair form (a window position's x and y at once) of both coordinates.
+void expect_pair_snaps_as_llround(float x, float y) {
+  std::int64_t sx = 0, sy = 0;
+  snap_to_subpixel(glm::vec2(x, y), sx, sy);
+  ASSERT_EQ(sx, reference_snap(x)) << x;
+  ASSERT_EQ(sy, reference_snap(y)) << y;
+}
+
 TEST(SnapToSubpixel, TiesAndTheirNeighboursRoundAsLlround) {
   // Every tie k/256 + 1/512 for |k| up to 2^16 at a few magnitudes, and the floats either
   // side of it: a floor(x + 1/2) that rounded ties towards +inf or lost the sign would fail.
@@ -24,6 +33,8 @@ TEST(SnapToSubpixel, TiesAndTheirNeighboursRoundAsLlround) {
       const float tie = static_cast<float>((static_cast<double>(k * scale) + 0.5) / 256.0);
       for (const float x : {tie, std::nextafter(tie, -INFINITY), std::nextafter(tie, INFINITY)}) {
         ASSERT_EQ(snap_to_subpixel(x), reference_snap(x)) << x;
+        expect_pair_snaps_as_llround(x, -x);
+        expect_pair_snaps_as_llround(-x, x);
       }
     }
   }
@@ -36,10 +47,12 @@ TEST(SnapToSubpixel, RandomCoordinatesUpToTheSetupLimitRoundAsLlround) {
   for (int i = 0; i < 2000000; ++i) {
     const float x = i % 2 == 0 ? wide(rng) : narrow(rng);
     ASSERT_EQ(snap_to_subpixel(x), reference_snap(x)) << x;
+    expect_pair_snaps_as_llround(x, i % 3 == 0 ? -x : narrow(rng));
   }
   for (const float x : {0.0f, -0.0f, 1e-30f, -1e-30f, kMaxWindowCoordinate, -kMaxWindowCoordinate,
                         0.5f / 256.0f, -0.5f / 256.0f}) {
     EXPECT_EQ(snap_to_subpixel(x), reference_snap(x)) << x;
+    expect_pair_snaps_as_llround(x, x);
   }
 }
 
