@@ -127,6 +127,44 @@ TEST(OsMesaApi, DrawingFromAMappedBufferIsInvalidOperation) {
   glDeleteBuffers(1, &buffer);
 }
 
+// glDrawElements finds in its index pass whether the indices are the vertices in order (then
+// drawn without a list). Byte indices 250..255, 0..249 are consecutive in 8-bit arithmetic but
+// not in order: they must draw as the same indices in 16 bits, not as 0..255.
+TEST(OsMesaApi, IndicesThatWrapInTheirTypeAreNotTakenAsInOrder) {
+  std::vector<GLfloat> positions;
+  std::vector<GLfloat> colors;  // floats: the draw reads the arrays directly
+  unsigned seed = 7;
+  const auto next = [&] { return (seed = seed * 1103515245u + 12345u) >> 8; };
+  for (int i = 0; i < 256; ++i) {
+    positions.push_back(static_cast<GLfloat>(next() % 1800) / 1000.0f - 0.9f);
+    positions.push_back(static_cast<GLfloat>(next() % 1800) / 1000.0f - 0.9f);
+    for (int k = 0; k < 3; ++k) colors.push_back(static_cast<GLfloat>(next() % 256) / 255.0f);
+  }
+  std::vector<GLubyte> wrapped;
+  std::vector<GLushort> wide, in_order;
+  for (int i = 0; i < 256; ++i) {
+    wrapped.push_back(static_cast<GLubyte>((250 + i) % 256));
+    wide.push_back(wrapped.back());
+    in_order.push_back(static_cast<GLushort>(i));
+  }
+  const auto draw = [&](GLenum type, const void* indices) {
+    Scoped c(OSMESA_RGBA);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glShadeModel(GL_FLAT);
+    glVertexPointer(2, GL_FLOAT, 0, positions.data());
+    glColorPointer(3, GL_FLOAT, 0, colors.data());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glDrawElements(GL_LINE_STRIP, 256, type, indices);
+    glFinish();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    return c.pixels;
+  };
+  const std::vector<GLubyte> bytes = draw(GL_UNSIGNED_BYTE, wrapped.data());
+  EXPECT_EQ(bytes, draw(GL_UNSIGNED_SHORT, wide.data()));
+  EXPECT_NE(bytes, draw(GL_UNSIGNED_SHORT, in_order.data())) << "the order must show";
+}
+
 TEST(OsMesaApi, CallsWithoutCurrentContextDoNothing) {
   ASSERT_TRUE(OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0));
   EXPECT_EQ(OSMesaGetCurrentContext(), nullptr);
