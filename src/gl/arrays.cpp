@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 #include "gl/convert.hpp"
 
@@ -193,6 +194,47 @@ bool direct_arrays(const Context& c, const Elements& elements, std::vector<std::
     s.indices = indices;
   }
   return true;
+}
+
+namespace {
+
+// Every index equal to the first plus its position in the index type, where that sum does not
+// wrap (byte indices 250..255, 0..249 are consecutive modulo 256, not in order). All in the
+// index type, so that the loop vectorises; inlined into each clone of element_range.
+template <class Index>
+[[gnu::always_inline]] inline ElementRange scan_element_range(const TypedIndices<Index>& typed) {
+  const Index max_index = std::numeric_limits<Index>::max();
+  Index smallest = max_index, largest = 0, mismatch = 0;
+  const auto first = static_cast<Index>(typed[0]);
+  Index expected = first;
+  for (std::size_t i = 0; i < typed.size(); ++i) {
+    const auto index = static_cast<Index>(typed[i]);
+    smallest = std::min(smallest, index);
+    largest = std::max(largest, index);
+    mismatch |= static_cast<Index>(index ^ expected);
+    ++expected;
+  }
+  return {smallest, largest, mismatch == 0 && typed.size() - 1 <= std::size_t{max_index} - first};
+}
+
+}  // namespace
+
+// Baseline x86-64 has SSE2 only, which lacks unsigned 32-bit min and max: tiny_1m's 3M
+// indices took 6 instructions each there.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SOFTGL_INDEX_SCAN_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SOFTGL_INDEX_SCAN_CLONES
+#endif
+
+SOFTGL_INDEX_SCAN_CLONES ElementRange element_range(const TypedIndices<std::uint8_t>& indices) {
+  return scan_element_range(indices);
+}
+SOFTGL_INDEX_SCAN_CLONES ElementRange element_range(const TypedIndices<std::uint16_t>& indices) {
+  return scan_element_range(indices);
+}
+SOFTGL_INDEX_SCAN_CLONES ElementRange element_range(const TypedIndices<std::uint32_t>& indices) {
+  return scan_element_range(indices);
 }
 
 template bool direct_arrays(const Context&, const std::span<const std::size_t>&,

@@ -64,6 +64,13 @@ struct TypedIndices {
   }
 };
 
+// The smallest and largest of `indices` (at least one) and whether they are consecutive, in
+// one pass in the index type; on x86 built for AVX2 too and picked at load time (GCC's
+// target_clones): glDrawElements runs it on the GL thread before every draw.
+ElementRange element_range(const TypedIndices<std::uint8_t>& indices);
+ElementRange element_range(const TypedIndices<std::uint16_t>& indices);
+ElementRange element_range(const TypedIndices<std::uint32_t>& indices);
+
 // glDrawArrays' elements first, first + 1, ..., first + count - 1, never stored as a list.
 struct ConsecutiveElements {
   std::size_t first = 0, count = 0;

@@ -208,27 +208,11 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
       const auto draw_typed = [&]<class Index>(Index) {
         const TypedIndices<Index> typed{static_cast<const unsigned char*>(base),
                                         static_cast<std::size_t>(count)};
-        // In the index type (vector lanes), and in the same pass whether they are consecutive
-        // (a draw of the mesh's vertices in order, which direct_arrays then need not check):
-        // every index equal to the first plus its position in the index type, where that
-        // sum does not wrap. All in the index type so that GCC vectorises the loop (tiny_1m's
-        // 3M indices: 11 instructions an index as a mix of index and size_t, on the GL
-        // thread before the draw).
-        const Index max_index = std::numeric_limits<Index>::max();
-        Index smallest = max_index, largest = 0, mismatch = 0;
-        const auto first_index = count > 0 ? static_cast<Index>(typed[0]) : Index{0};
-        Index expected = first_index;
-        for (std::size_t i = 0; i < typed.size(); ++i) {
-          const auto index = static_cast<Index>(typed[i]);
-          smallest = std::min(smallest, index);
-          largest = std::max(largest, index);
-          mismatch |= static_cast<Index>(index ^ expected);
-          ++expected;
-        }
-        const bool consecutive =
-            mismatch == 0 && typed.size() - 1 <= std::size_t{max_index} - first_index;
-        const ElementRange range{smallest, largest, consecutive};
-        draw_elements_now(*c, error, mode, typed, typed.size() != 0 ? &range : nullptr);
+        // Their range, and whether they are consecutive (a draw of the mesh's vertices in
+        // order, which direct_arrays then need not check), in one vectorised pass.
+        if (typed.size() == 0) return draw_elements_now(*c, error, mode, typed);
+        const ElementRange range = element_range(typed);
+        draw_elements_now(*c, error, mode, typed, &range);
       };
       if (type == GL_UNSIGNED_BYTE) return draw_typed(GLubyte{});
       if (type == GL_UNSIGNED_SHORT) return draw_typed(GLushort{});
