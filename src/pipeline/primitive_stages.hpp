@@ -48,7 +48,7 @@ static_assert(sizeof(PreparedTriangle) <= 224, "a prepared triangle in 3.5 cache
 
 // One fragment of a tiny flat or Gouraud triangle, shaded while the triangle is prepared
 // (prepare_triangle): its pixel, its quantised depth and its packed colour, all that is left
-// for its tile is the depth test and the write (draw_prepared_fragment). A triangle of about
+// for its tile is the depth test and the write (draw_prepared_fragments). A triangle of about
 // a pixel takes one such 16-byte record instead of a PreparedTriangle, and its tile no
 // setup of the loop's edges, stamps or blocks.
 struct PreparedFragment {
@@ -67,7 +67,7 @@ enum class Preparation {
   Prepared,   // `out` holds the triangle: draw_prepared_triangle in each tile of its bounds
   Finished,   // nothing to draw (invalid, rejected, culled, degenerate, off the target)
   General,    // it needs clipping: draw_triangle in each tile, nothing counted yet
-  Fragments,  // tiny and covering pixels: `fragments` holds them (draw_prepared_fragment)
+  Fragments,  // tiny and covering pixels: `fragments` holds them (draw_prepared_fragments)
 };
 
 // The fragments of a tiny triangle (Preparation::Fragments), in the order the loop visits
@@ -86,9 +86,36 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
                              TinyFragments* fragments = nullptr);
 // The prepared triangle's pixels inside ctx.tile_rect.
 void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle);
-// The prepared fragment's depth test and writes, as the span loop makes them (its pixel lies
-// in ctx.tile_rect).
-void draw_prepared_fragment(DrawContext& ctx, const PreparedFragment& fragment);
+// The depth test and writes of prepared fragments fragment_at(0) .. fragment_at(count - 1) in
+// that order, as the span loop makes them (their pixels lie in ctx.tile_rect): the test
+// against the stored depth, the depth written where it passes and writes are on (nothing
+// tested or written without the test), the colour through the colour mask. Inline, with the
+// buffers looked up once for a run of them: tiny_1m's tiles take a million a frame, and one
+// out-of-line call each was 65 instructions a fragment.
+template <class FragmentAt>
+void draw_prepared_fragments(DrawContext& ctx, std::size_t count, FragmentAt&& fragment_at) {
+  const SpanState& state = ctx.span_state;
+  float* const depth = ctx.target.depth_data();
+  std::uint32_t* const color = ctx.target.color_data();
+  const auto depth_row = static_cast<std::size_t>(ctx.target.width());
+  const auto color_row = static_cast<std::size_t>(ctx.target.row_length());
+  const std::uint32_t mask = state.write_mask;
+  std::uint64_t passed = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const PreparedFragment& f = fragment_at(k);
+    const auto x = static_cast<std::size_t>(f.x), y = static_cast<std::size_t>(f.y);
+    if (state.depth_test) {
+      float& stored = depth[y * depth_row + x];
+      if (!depth::depth_test_passes(state.depth_func, f.depth, stored)) continue;
+      if (state.depth_write) stored = f.depth;
+    }
+    ++passed;
+    std::uint32_t& pixel = color[y * color_row + x];
+    pixel = (pixel & ~mask) | (f.color & mask);
+  }
+  ctx.stats.fragments_generated += count;
+  ctx.stats.fragments_passed_depth += passed;
+}
 // Lights and writes the Phong pixels the context's span loop queued (DrawContext::phong_queue).
 void flush_phong_queue(DrawContext& ctx);
 // `back_facing`: the line or point is an edge or vertex of a back-facing polygon drawn with

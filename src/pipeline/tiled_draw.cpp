@@ -351,7 +351,14 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
             continue;
           }
           if (entry & kFragmentBit) {  // never of a Phong draw: its queue is empty
-            draw_prepared_fragment(t, fragments[chunk][entry & ~kFragmentBit]);
+            // The run of fragment entries from here, in bin order.
+            std::size_t run = 1;
+            while (k + run < bin.size() && (bin[k + run] & kFragmentBit)) ++run;
+            const std::vector<PreparedFragment>& made = fragments[chunk];
+            draw_prepared_fragments(t, run, [&](std::size_t j) -> const PreparedFragment& {
+              return made[bin[k + j] & ~kFragmentBit];
+            });
+            k += run - 1;
             continue;
           }
           if (t.phong_queue.count > 0) flush_phong_queue(t);  // it may write directly

@@ -554,25 +554,6 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
   return Preparation::Prepared;
 }
 
-void draw_prepared_fragment(DrawContext& ctx, const PreparedFragment& fragment) {
-  // What the loop's lanes do with a covered pixel (span_shading.cpp shade_stamp): the test
-  // against the stored depth, the depth written where it passes and writes are on (nothing
-  // tested or written without the test), the colour through the colour mask.
-  ++ctx.stats.fragments_generated;
-  const SpanState& state = ctx.span_state;
-  const auto x = static_cast<std::size_t>(fragment.x), y = static_cast<std::size_t>(fragment.y);
-  if (state.depth_test) {
-    float& stored = ctx.target.depth_data()[y * static_cast<std::size_t>(ctx.target.width()) + x];
-    if (!depth::depth_test_passes(state.depth_func, fragment.depth, stored)) return;
-    if (state.depth_write) stored = fragment.depth;
-  }
-  ++ctx.stats.fragments_passed_depth;
-  std::uint32_t& pixel =
-      ctx.target.color_data()[y * static_cast<std::size_t>(ctx.target.row_length()) + x];
-  const std::uint32_t mask = state.write_mask;
-  pixel = (pixel & ~mask) | (fragment.color & mask);
-}
-
 void flush_phong_queue(DrawContext& ctx) {
   flush_phong_queue(ctx.span_state, ctx.phong_queue, ctx.target.color_data());
 }
