@@ -7,6 +7,9 @@
 #include <glm/glm.hpp>
 #include <optional>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "softgl/rect.hpp"
 
@@ -154,14 +157,26 @@ class Framebuffer {
 
 // Packs a colour in [0, 1] to RGBA8. GL's conversion of a colour in [0, 1] to an 8-bit
 // unsigned normalised value rounds to nearest (GL 2.1 section 2.14.9); NaN becomes 0. Inline:
-// every fragment written goes through it.
+// every fragment written goes through it. On x86 the four channels in one SSE2 vector (the
+// scalar loop was about 58 instructions; GCC kept it out of line): MAXPS returns its second
+// operand, 0, where the channel is NaN; the same products, sums and truncations.
 inline std::uint32_t pack_rgba8(const glm::vec4& rgba) {
+#if defined(__SSE2__)
+  static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+  const __m128 v = _mm_loadu_ps(&rgba.x);
+  const __m128 clamped = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+  const __m128i channels =
+      _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f)));
+  const __m128i words = _mm_packs_epi32(channels, channels);  // 0..255: no saturation
+  return static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(words, words)));
+#else
   std::uint32_t packed = 0;
   for (int c = 0; c < 4; ++c) {
     const float v = std::isnan(rgba[c]) ? 0.0f : std::clamp(rgba[c], 0.0f, 1.0f);
     packed |= static_cast<std::uint32_t>(v * 255.0f + 0.5f) << (8 * c);
   }
   return packed;
+#endif
 }
 
 inline glm::u8vec4 unpack_rgba8(std::uint32_t packed) {

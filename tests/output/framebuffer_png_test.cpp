@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <spng.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -37,6 +39,38 @@ TEST(Framebuffer, PackRoundsToNearestAndClamps) {
             glm::u8vec4(128, 0, 255, 0));
   EXPECT_EQ(unpack_rgba8(pack_rgba8({std::nanf(""), 0.2f, 0.4f, 1.0f})),
             glm::u8vec4(0, 51, 102, 255));
+}
+
+// pack_rgba8 (SSE2 on x86) against GL's conversion written out per channel: NaN 0, clamped
+// to [0, 1], v * 255 + 0.5 truncated; each value in every channel position, beside values
+// of other kinds in the others, over a fine sweep of [-0.1, 1.1], the floats either side of
+// every rounding boundary (k + 1/2) / 255, and the special values.
+TEST(Framebuffer, PackMatchesTheConversionChannelByChannel) {
+  const auto reference = [](float v) {
+    const float clamped = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f);
+    return static_cast<std::uint32_t>(clamped * 255.0f + 0.5f);
+  };
+  std::vector<float> values = {std::nanf(""), -std::nanf(""), INFINITY, -INFINITY, 0.0f,  -0.0f,
+                               1.0f,          1e-30f,         -1e-30f,  3e38f,     -3e38f};
+  for (int i = -10000; i <= 110000; ++i) values.push_back(static_cast<float>(i) * 1e-5f);
+  for (int k = 0; k < 256; ++k) {
+    const float boundary = (static_cast<float>(k) + 0.5f) / 255.0f;
+    float below = boundary, above = boundary;
+    for (int step = 0; step < 4; ++step) {
+      values.push_back(below = std::nextafter(below, -INFINITY));
+      values.push_back(above = std::nextafter(above, INFINITY));
+    }
+  }
+  const float others[4] = {std::nanf(""), 0.25f, 2.0f, -1.0f};
+  for (const float v : values) {
+    for (int c = 0; c < 4; ++c) {
+      glm::vec4 rgba(others[0], others[1], others[2], others[3]);
+      rgba[c] = v;
+      std::uint32_t expected = 0;
+      for (int k = 0; k < 4; ++k) expected |= reference(rgba[k]) << (8 * k);
+      ASSERT_EQ(pack_rgba8(rgba), expected) << v << " in channel " << c;
+    }
+  }
 }
 
 TEST(Framebuffer, ClearHonoursTheColourMask) {
