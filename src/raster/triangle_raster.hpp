@@ -9,7 +9,9 @@
 
 namespace softgl::raster {
 
-inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+// Always inline, as EdgeWalk's constructor: GCC kept both out of line in the larger callers
+// (a tiny triangle's preparation called each once per triangle).
+[[gnu::always_inline]] inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
   return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
@@ -20,7 +22,7 @@ struct EdgeWalk {
   std::int64_t step_x[3];
   std::int64_t step_y[3];
 
-  EdgeWalk(const TriangleSetup& t, const PixelRect& r) {
+  [[gnu::always_inline]] EdgeWalk(const TriangleSetup& t, const PixelRect& r) {
     const std::int64_t px0 = pixel_center_fixed(r.x0), py0 = pixel_center_fixed(r.y0);
     for (int i = 0; i < 3; ++i) {
       row[i] = t.edge[i].at(px0, py0) + t.edge[i].bias;
