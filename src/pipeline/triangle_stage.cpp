@@ -438,22 +438,22 @@ constexpr int kTinyCandidates = kMaxPreparedFragments;
 // (set up as `t`), in the per-fragment path's operations, which are the loop's lanes' in the
 // same order (span_shading.hpp; SpanShading.MatchesThePerFragmentPath): weights_at,
 // fill_triangle's depth plus the offset, depth_passes' quantisation, interpolate and
-// pack_rgba8 on the colours span_colors_of chose.
+// pack_rgba8 on the colours span_colors_of chose; flat, as the loop's flat lanes, computes
+// only the screen weights of the depth (no perspective weights, no division).
 PreparedFragment fragment_of(const DrawContext& ctx, const raster::TriangleSetup& t,
                              const SpanTriangle& s, int x, int y) {
+  if (s.shading != SpanShading::Gouraud) {  // flat: the depth's screen weights alone
+    const float z = s.z0 + t.weights.at(1, x, y) * s.dz1 + t.weights.at(2, x, y) * s.dz2;
+    return {x, y, quantised_depth(ctx, z + s.depth_offset), s.flat_color};
+  }
   const PixelWeights w = weights_at(t, x, y);
   const float z = s.z0 + w.screen[1] * s.dz1 + w.screen[2] * s.dz2;
-  PreparedFragment f{x, y, quantised_depth(ctx, z + s.depth_offset), s.flat_color};
-  if (s.shading == SpanShading::Gouraud) {
-    const float* v = s.vertex_values;
-    glm::vec4 color;
-    for (int c = 0; c < 4; ++c) {
-      color[c] =
-          w.perspective[0] * v[c] + w.perspective[1] * v[4 + c] + w.perspective[2] * v[8 + c];
-    }
-    f.color = pack_rgba8(color);
+  const float* v = s.vertex_values;
+  glm::vec4 color;
+  for (int c = 0; c < 4; ++c) {
+    color[c] = w.perspective[0] * v[c] + w.perspective[1] * v[4 + c] + w.perspective[2] * v[8 + c];
   }
-  return f;
+  return {x, y, quantised_depth(ctx, z + s.depth_offset), pack_rgba8(color)};
 }
 
 int tiny_covered_centres(const raster::TriangleSetup& t, int* x, int* y) {
