@@ -117,7 +117,13 @@ void draw_prepared_fragments(DrawContext& ctx, std::size_t count, FragmentAt&& f
   ctx.stats.fragments_passed_depth += passed;
 }
 // Lights and writes the Phong pixels the context's span loop queued (DrawContext::phong_queue).
-void flush_phong_queue(DrawContext& ctx);
+// Inline: every triangle of the serial loop and every general primitive of a tile asks, and
+// the queue is empty for all but Phong draws.
+inline void flush_phong_queue(DrawContext& ctx) {
+  if (ctx.phong_queue.count > 0) {
+    flush_phong_queue(ctx.span_state, ctx.phong_queue, ctx.target.color_data());
+  }
+}
 // `back_facing`: the line or point is an edge or vertex of a back-facing polygon drawn with
 // glPolygonMode(GL_LINE / GL_POINT), and takes the back colours of two-sided lighting.
 void draw_line(DrawContext& ctx, std::span<const ClipVertex> vertices,

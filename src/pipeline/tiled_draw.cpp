@@ -361,7 +361,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
             k += run - 1;
             continue;
           }
-          if (t.phong_queue.count > 0) flush_phong_queue(t);  // it may write directly
+          flush_phong_queue(t);  // the general path may write colours directly
           t.primitive_stats = owner[entry] == tile ? &tile_stats[tile] : &not_counted;
           dispatch(t, vertices, codes, primitives[entry]);
         }

@@ -554,10 +554,6 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
   return Preparation::Prepared;
 }
 
-void flush_phong_queue(DrawContext& ctx) {
-  flush_phong_queue(ctx.span_state, ctx.phong_queue, ctx.target.color_data());
-}
-
 void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle) {
   raster::TriangleSetup& setup = ctx.setup;  // what the coverage walk reads: edges, bounds
   for (int i = 0; i < 3; ++i) {
