@@ -7,6 +7,8 @@
 // depend on the thread count.
 #include "pipeline/tiled_draw.hpp"
 
+#include "pipeline/tiny_triangles.hpp"
+
 #include "softgl/pipeline.hpp"
 
 #if !SOFTGL_PARALLEL_STD_THREAD
@@ -208,6 +210,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   // primitives every draw).
   if (owner.size() < primitives.size()) owner.resize(primitives.size());
   const bool prepare = prepares_triangles(ctx);
+  const bool tiny_lanes = separate != nullptr && prepares_tiny_triangles(ctx);
   if (separate != nullptr && !prepare) return false;
   std::atomic<bool> needs_clipping{false};  // a separate triangle: drawn the usual way
   if (prepare && records.size() < chunks) records.resize(chunks);
@@ -227,18 +230,19 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       if (chunk_fragments != nullptr) chunk_fragments->clear();  // its capacity kept
       std::uint32_t prepared = 0;
       TinyFragments tiny;
+      TinyBatch lanes;
+      // A prepared fragment, to the tile of its pixel.
+      const auto bin_fragment = [&](const PreparedFragment& f) {
+        const auto entry = static_cast<std::uint32_t>(chunk_fragments->size());
+        chunk_fragments->push_back(f);
+        bins.add(chunk, tiles_of_bounds(grid, {f.x, f.y, f.x + 1, f.y + 1}), kFragmentBit | entry);
+      };
       // Bins what prepare_triangle made of a triangle; false: it needs the general path.
       const auto bin_prepared = [&](Preparation p, const PreparedTriangle& record) {
         if (p == Preparation::Prepared) {
           bins.add(chunk, tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
-        } else if (p == Preparation::Fragments) {  // each to the tile of its pixel, in order
-          for (int k = 0; k < tiny.count; ++k) {
-            const PreparedFragment& f = tiny.fragment[k];
-            const auto entry = static_cast<std::uint32_t>(chunk_fragments->size());
-            chunk_fragments->push_back(f);
-            bins.add(chunk, tiles_of_bounds(grid, {f.x, f.y, f.x + 1, f.y + 1}),
-                     kFragmentBit | entry);
-          }
+        } else if (p == Preparation::Fragments) {  // in order
+          for (int k = 0; k < tiny.count; ++k) bin_fragment(tiny.fragment[k]);
         }
         return p != Preparation::General;
       };
@@ -255,14 +259,34 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           const std::size_t made = 3 * (b1 - b0);
           counting.window_vertices = std::span<const WindowVertex>(batch_window.data(), made);
           const std::span<const VertexCodes> batch(batch_codes.data(), made);
-          for (std::size_t i = b0; i < b1; ++i) {
-            const auto v = static_cast<std::uint32_t>(3 * (i - b0));
-            const assembly::Primitive triangle{{v, v + 1, v + 2}, v + 2, 3, 0b111};
-            PreparedTriangle& record = (*chunk_records)[prepared];
-            const Preparation p = prepare_triangle(counting, {}, batch, triangle, record, &tiny);
-            if (!bin_prepared(p, record)) {
-              needs_clipping.store(true);
-              break;
+          for (std::size_t i = b0; i < b1 && !needs_clipping.load(); i += kTinyBatch) {
+            // kTinyBatch triangles in lanes where the draw allows (tiny_triangles.hpp), the
+            // rest of them one at a time.
+            const std::size_t n = std::min(kTinyBatch, b1 - i);
+            const auto first = static_cast<std::uint32_t>(3 * (i - b0));
+            if (tiny_lanes) {
+              prepare_tiny_triangles(counting, batch.data(), first, n, lanes);
+              DrawStats& counts = *counting.primitive_stats;
+              counts.primitives_trivially_accepted += lanes.accepted;
+              counts.triangles_culled += lanes.culled;
+              counts.triangles_rasterized += lanes.rasterized;
+            }
+            for (std::size_t j = 0; j < n; ++j) {
+              const TinyOutcome outcome = tiny_lanes ? lanes.outcome[j] : TinyOutcome::Scalar;
+              if (outcome == TinyOutcome::Fragments) {
+                for (int s = 0; s < kMaxPreparedFragments; ++s) {
+                  if ((lanes.covered[j] >> s) & 1u) bin_fragment(lanes.fragment[s][j]);
+                }
+              }
+              if (outcome != TinyOutcome::Scalar) continue;
+              const auto v = static_cast<std::uint32_t>(first + 3 * j);
+              const assembly::Primitive triangle{{v, v + 1, v + 2}, v + 2, 3, 0b111};
+              PreparedTriangle& record = (*chunk_records)[prepared];
+              const Preparation p = prepare_triangle(counting, {}, batch, triangle, record, &tiny);
+              if (!bin_prepared(p, record)) {
+                needs_clipping.store(true);
+                break;
+              }
             }
           }
           b0 = b1;

@@ -262,6 +262,94 @@ TEST(Threads, TinyTrianglesShadedWhilePreparedAreTheSerialLoops) {
   expect_tiles_draw_the_serial_loops(tiny_scene, 28, 500);
 }
 
+// Separate triangles from a fraction of a pixel to a dozen pixels, which a tiled draw
+// prepares 16 at a time in SIMD lanes and settles there when tiny (tiny_triangles.hpp), the
+// others one at a time: every culling mode and front face, lighting, a scissor cutting the
+// candidates, degenerate ones (a repeated corner, collinear corners), slivers longer than the
+// lanes' reach (tiny_layout::kMaxExtent), some with only a few candidates in the frame, rows and
+// columns of up to four candidates, corners on pixel centres and edges where the tie rule decides,
+// and a count that leaves the last vector of lanes part full.
+Scene tiny_lanes_scene(std::uint32_t seed, int width, int height) {
+  Scene s = tiny_scene(seed, width, height);  // its frustum, light, depth and masks
+  std::mt19937 rng(seed * 15485863u + 5u);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), spot(-0.9f, 0.9f);
+  auto chance = [&](float p) { return unit(rng) < p; };
+  const CullMode culls[] = {CullMode::None, CullMode::Back, CullMode::Front};
+  s.state.cull = culls[(seed / 2) % std::size(culls)];
+  s.state.front_face = chance(0.5f) ? FrontFace::CCW : FrontFace::CW;
+  s.state.lighting = chance(0.6f);
+  s.state.polygon_offset_fill = chance(0.1f);
+  if (chance(0.4f)) s.state.scissor = PixelRect{31, 17, width - 70, height - 45};
+  s.vertices = {};
+  s.texcoords.clear();
+  const float pixel = 2.0f * 0.6f * 1.2f / static_cast<float>(width);  // at z = -1.2
+  const int count = 1200 + static_cast<int>(seed % 16);
+  for (int i = 0; i < count; ++i) {
+    glm::vec3 a(spot(rng), spot(rng), 0.5f * spot(rng));
+    const float kind = unit(rng);
+    glm::vec3 u, v;      // the other corners from a
+    if (kind < 0.45f) {  // tiny
+      const float size = pixel * (0.2f + 1.8f * unit(rng));
+      u = glm::vec3(size * (0.5f + unit(rng)), size * spot(rng), 0.1f * size);
+      v = glm::vec3(size * spot(rng), size * (0.5f + unit(rng)), -0.1f * size);
+    } else if (kind < 0.6f) {  // a row or column of up to four candidates
+      const float length = pixel * (1.0f + 3.0f * unit(rng)), across = pixel * 0.8f * unit(rng);
+      u = chance(0.5f) ? glm::vec3(length, 0.0f, 0.0f) : glm::vec3(0.0f, length, 0.0f);
+      v = u.x != 0.0f ? glm::vec3(length * unit(rng), across, 0.0f)
+                      : glm::vec3(across, length * unit(rng), 0.0f);
+    } else if (kind < 0.7f) {  // a sliver up to 24 pixels long
+      const float length = pixel * (4.0f + 20.0f * unit(rng));
+      u = glm::vec3(length, length * 0.3f * spot(rng), 0.0f);
+      v = u * (0.5f + 0.1f * spot(rng)) + glm::vec3(0.0f, pixel * 0.3f * unit(rng), 0.0f);
+    } else if (kind < 0.75f) {  // a sliver 10 to 40 pixels long, all but a pixel or two
+      // left of the frame: a few candidates, corners farther apart than the lanes reach
+      const float length = pixel * (10.0f + 30.0f * unit(rng));
+      const float frame_left = -0.5f * pixel * static_cast<float>(width);  // at z = 0
+      a = glm::vec3(frame_left + 1.5f * pixel * unit(rng), spot(rng), 0.0f);
+      u = glm::vec3(-length, 0.4f * pixel * spot(rng), 0.0f);
+      v = glm::vec3(-0.5f * length, 0.7f * pixel * unit(rng), 0.0f);
+    } else if (kind < 0.8f) {  // degenerate: a repeated corner, or three in a line
+      u = glm::vec3(pixel * spot(rng), pixel * spot(rng), 0.0f);
+      v = chance(0.5f) ? u : 2.0f * u;
+    } else {  // up to a dozen pixels
+      const float size = pixel * (2.0f + 10.0f * unit(rng));
+      u = glm::vec3(size, size * 0.4f * spot(rng), 0.2f * size);
+      v = glm::vec3(size * spot(rng), size, 0.0f);
+    }
+    if (chance(0.25f)) {  // corners on pixel centres or edges
+      const glm::vec3 grid = chance(0.5f) ? glm::vec3(0.5f * pixel) : glm::vec3(pixel);
+      a = glm::round(a / grid) * grid;
+      u = glm::round(u / grid) * grid;
+      v = glm::round(v / grid) * grid;
+    }
+    const glm::vec3 corners[3] = {a, a + u, a + v};
+    const bool flip = chance(0.5f);
+    for (int k = 0; k < 3; ++k) {
+      s.vertices.positions.emplace_back(corners[flip ? 2 - k : k], 1.0f);
+      s.vertices.colors.emplace_back(unit(rng), unit(rng), unit(rng), unit(rng));
+      s.vertices.normals.push_back(glm::normalize(glm::vec3(spot(rng), spot(rng), 1.0f)));
+      s.texcoords.emplace_back(0.0f, 0.0f);
+    }
+  }
+  return s;
+}
+
+TEST(Threads, TinyTrianglesPreparedInLanesAreTheSerialLoops) {
+  expect_tiles_draw_the_serial_loops(tiny_lanes_scene, 32, 300);
+}
+
+TEST(Threads, TinyTrianglesAllCulledInLanesAreCountedAsTheSerialLoopCountsThem) {
+  constexpr int kWidth = 300, kHeight = 200;
+  for (std::uint32_t seed = 0; seed < 4; ++seed) {
+    SCOPED_TRACE(seed);
+    Scene scene = tiny_lanes_scene(seed, kWidth, kHeight);
+    scene.state.cull = CullMode::FrontAndBack;
+    const Result serial = render(scene, 0, kWidth, kHeight);
+    ASSERT_GT(serial.stats.triangles_culled, 1000u);
+    for (const int threads : {1, 2}) expect_same(serial, render(scene, threads, kWidth, kHeight));
+  }
+}
+
 // Phong triangles through the span loop, which a tile lights a vector of queued pixels at a
 // time across its triangles (PhongQueue) and the serial loop after each triangle: small ones
 // (stamps) and large ones (runs: full blocks written at once, the rest queued) overlapping

@@ -1,0 +1,114 @@
+// The per-fragment path's depth quantisation and colour packing on SIMD lanes: what the span
+// loop (span_shading.cpp) and the tiny triangles' preparation (tiny_triangles.cpp) share.
+// Compiled once per Highway target by the files that include it after
+// <hwy/foreach_target.h>, hence the per-target include guard (Highway's "-inl" convention) in
+// place of #pragma once.
+#if defined(SOFTGL_PIPELINE_FRAGMENT_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SOFTGL_PIPELINE_FRAGMENT_LANES_INL_H_
+#undef SOFTGL_PIPELINE_FRAGMENT_LANES_INL_H_
+#else
+#define SOFTGL_PIPELINE_FRAGMENT_LANES_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+#include <cstdint>
+
+#include "pipeline/span_shading.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace softgl::pipeline::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// Floats set the lane count (16 with AVX-512); the depth's quantisation runs in double on
+// each half; pixels are uint32 vectors of as many lanes.
+using FloatTag = hn::ScalableTag<float>;
+using HalfTag = hn::Half<FloatTag>;
+using Int32Tag = hn::Rebind<std::int32_t, FloatTag>;
+using PixelTag = hn::Rebind<std::uint32_t, FloatTag>;
+using FloatVec = hn::Vec<FloatTag>;
+using FloatMask = hn::Mask<FloatTag>;
+
+// depth_passes' quantisation of clamped depths, in double: round(z * steps) * (1 / steps),
+// on a vector of floats whose doubles fill one vector (half a float vector, or one lane).
+template <class D>
+HWY_INLINE hn::Vec<D> quantise_depth(D d, hn::Vec<D> z, const SpanState& state) {
+  const hn::Rebind<double, D> dd;
+  const auto round_shift = hn::Set(dd, 4503599627370496.0);  // 2^52: adding it rounds
+  const auto steps =
+      hn::Sub(hn::Add(hn::Mul(hn::PromoteTo(dd, z), hn::Set(dd, state.depth_steps)), round_shift),
+              round_shift);
+  return hn::DemoteTo(d, hn::Mul(steps, hn::Set(dd, state.depth_step)));
+}
+
+// NaN -> 0, else v clamped to [0, 1] (pack_rgba8's and depth_passes' clamps). x86's max
+// returns its second operand when either is NaN (MAXPS), so Max(v, 0) is already 0 there:
+// two instructions fewer a vector on every fragment's depth and colour channels.
+HWY_INLINE FloatVec clamp01_nan_to_zero(FloatVec v) {
+  const FloatTag df;
+  const FloatVec clamped = hn::Min(hn::Max(v, hn::Zero(df)), hn::Set(df, 1.0f));
+#if HWY_ARCH_X86 && HWY_TARGET != HWY_SCALAR
+  return clamped;
+#else
+  return hn::IfThenElse(hn::IsNaN(v), hn::Zero(df), clamped);
+#endif
+}
+
+// Truncation toward zero of floats known to lie well inside int32's range. Highway's
+// ConvertTo also mends x86's overflow result (0x80000000 for a large positive value) with
+// four more instructions a vector, which pack_rgba8's channels in [0.5, 255.5] never need.
+HWY_INLINE hn::Vec<Int32Tag> truncate_in_range(FloatVec v) {
+#if HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
+  return hn::Vec<Int32Tag>{_mm256_cvttps_epi32(v.raw)};
+#elif HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+  return hn::Vec<Int32Tag>{_mm512_cvttps_epi32(v.raw)};
+#elif HWY_ARCH_X86 && (HWY_TARGET == HWY_SSE4 || HWY_TARGET == HWY_SSSE3)
+  return hn::Vec<Int32Tag>{_mm_cvttps_epi32(v.raw)};
+#else
+  return hn::ConvertTo(Int32Tag(), v);
+#endif
+}
+
+// pack_rgba8 of one channel: NaN -> 0, clamped to [0, 1], v * 255 + 0.5 truncated.
+HWY_INLINE hn::Vec<PixelTag> channel_bits(FloatVec v) {
+  const FloatTag df;
+  const FloatVec finite = clamp01_nan_to_zero(v);
+  const FloatVec scaled = hn::Add(hn::Mul(finite, hn::Set(df, 255.0f)), hn::Set(df, 0.5f));
+  return hn::BitCast(PixelTag(), truncate_in_range(scaled));
+}
+
+// depth_passes' clamp and quantisation of a vector of depths.
+HWY_INLINE FloatVec quantised_depth_lanes(const SpanState& state, FloatVec z) {
+  const FloatTag df;
+  [[maybe_unused]] const HalfTag dh;  // unused by the one-lane scalar target
+  const FloatVec clamped = clamp01_nan_to_zero(z);
+  // Depths that quantise to themselves skip the conversions to double and back: with a
+  // perspective projection most of the visible depths of a 24-bit buffer lie above 0.5.
+  if (hn::AllTrue(df, clamped > hn::Set(df, state.depth_identity_above))) return clamped;
+#if HWY_TARGET == HWY_SCALAR
+  return quantise_depth(df, clamped, state);
+#else
+  return hn::Combine(df, quantise_depth(dh, hn::UpperHalf(dh, clamped), state),
+                     quantise_depth(dh, hn::LowerHalf(dh, clamped), state));
+#endif
+}
+
+// interpolate (p0 c0 + p1 c1) + p2 c2 of each channel of the vertices' colours `color[k]`
+// with the perspective weights, then pack_rgba8.
+HWY_INLINE hn::Vec<PixelTag> gouraud_color(const FloatVec perspective[3],
+                                           const FloatVec color[3][4]) {
+  const PixelTag du;
+  hn::Vec<PixelTag> packed = hn::Zero(du);
+  for (int ch = 0; ch < 4; ++ch) {
+    const FloatVec value = hn::Add(
+        hn::Add(hn::Mul(perspective[0], color[0][ch]), hn::Mul(perspective[1], color[1][ch])),
+        hn::Mul(perspective[2], color[2][ch]));
+    packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(value), 8 * ch));
+  }
+  return packed;
+}
+
+}  // namespace softgl::pipeline::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target include guard

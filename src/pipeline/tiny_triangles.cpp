@@ -1,0 +1,436 @@
+// prepare_tiny_triangles (tiny_triangles.hpp), once per SIMD target through Highway's
+// foreach_target, the best one picked at run time (HWY_DYNAMIC_DISPATCH). Each step names the
+// scalar code whose operations it repeats: prepare_triangle and tiny_covered_centres
+// (triangle_stage.cpp), raster::setup_triangle (triangle_setup.cpp), cull::twice_signed_area,
+// fragment_of and quantised_depth.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "pipeline/tiny_triangles.cpp"
+#include <hwy/foreach_target.h>  // must come before highway.h
+#include <hwy/highway.h>
+
+#include <cstddef>
+
+#include "cull/cull.hpp"
+#include "pipeline/fragment_lanes-inl.hpp"
+#include "pipeline/tiny_triangles.hpp"
+#include "shade/fragment_shading.hpp"
+
+#ifndef SOFTGL_PIPELINE_TINY_LAYOUT
+#define SOFTGL_PIPELINE_TINY_LAYOUT  // once, not once per target
+namespace softgl::pipeline::tiny_layout {
+// Where the lanes gather a window vertex's fields from, in floats from its start.
+inline constexpr int kStride = sizeof(WindowVertex) / sizeof(float);
+inline constexpr int kX = offsetof(WindowVertex, xy) / sizeof(float);
+inline constexpr int kZ = offsetof(WindowVertex, z) / sizeof(float);
+inline constexpr int kInvW = offsetof(WindowVertex, inv_w) / sizeof(float);
+inline constexpr int kColor = offsetof(WindowVertex, front_color) / sizeof(float);
+static_assert(sizeof(WindowVertex) % sizeof(float) == 0 && offsetof(WindowVertex, xy) == 0 &&
+              offsetof(WindowVertex, front_color) % sizeof(float) == 0);
+// A vertex's codes as two 32-bit words read from its first and second byte: (view volume,
+// guard band, user, valid) and (guard band, user, valid, windowed).
+static_assert(sizeof(VertexCodes) == 5 && offsetof(VertexCodes, view_volume) == 0 &&
+              offsetof(VertexCodes, guard_band) == 1 && offsetof(VertexCodes, user) == 2 &&
+              offsetof(VertexCodes, valid) == 3 && offsetof(VertexCodes, windowed) == 4);
+// The snapped coordinates of a triangle the lanes settle lie within this many subpixels of
+// each other (8 pixels): every edge value of its candidates is then below 2^23 in magnitude,
+// exact in 32-bit lanes. Wider triangles are left to prepare_triangle.
+inline constexpr int kMaxExtent = 8 * raster::kSubpixelScale;
+}  // namespace softgl::pipeline::tiny_layout
+#endif
+
+HWY_BEFORE_NAMESPACE();
+namespace softgl::pipeline::HWY_NAMESPACE {
+namespace layout = tiny_layout;
+
+using Int32Vec = hn::Vec<Int32Tag>;
+using Int32Mask = hn::Mask<Int32Tag>;
+using PixelVec = hn::Vec<PixelTag>;
+constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+static_assert(kTinyBatch % kMaxLanes == 0, "whole vectors of triangles in a batch");
+
+// The double arithmetic runs on parts of a float vector whose doubles fill one vector: its
+// halves, or the one lane of the scalar target.
+#if HWY_TARGET == HWY_SCALAR
+constexpr int kParts = 1;
+using PartTag = FloatTag;
+#else
+constexpr int kParts = 2;
+using PartTag = HalfTag;
+#endif
+using DoubleTag = hn::Rebind<double, PartTag>;
+using DoubleVec = hn::Vec<DoubleTag>;
+
+// Part p (0 the lower) of a float or int32 vector, as doubles.
+template <class V>
+HWY_INLINE DoubleVec part_as_double(V v, int p) {
+#if HWY_TARGET == HWY_SCALAR
+  (void)p;
+  return hn::PromoteTo(DoubleTag(), v);
+#else
+  const hn::Half<hn::DFromV<V> > dh;
+  return hn::PromoteTo(DoubleTag(), p == 0 ? hn::LowerHalf(dh, v) : hn::UpperHalf(dh, v));
+#endif
+}
+
+// The float vector of parts[0] (lower) and parts[1], each rounded once to float.
+HWY_INLINE FloatVec join_as_float(const DoubleVec parts[kParts]) {
+#if HWY_TARGET == HWY_SCALAR
+  return hn::DemoteTo(FloatTag(), parts[0]);
+#else
+  const HalfTag dh;
+  return hn::Combine(FloatTag(), hn::DemoteTo(dh, parts[1]), hn::DemoteTo(dh, parts[0]));
+#endif
+}
+
+// One corner of a vector of triangles, gathered from its window vertex and codes.
+struct Corner {
+  FloatVec x, y, z, inv_w, color[4];
+  Int32Vec codes, codes_from_guard;  // the two words of tiny_layout
+  Int32Vec snapped_x, snapped_y;
+};
+
+// raster::snap_to_subpixel in float: d = 256 v is exact, and its rounding half away from
+// zero, trunc(d) plus the sign where |d - trunc(d)| >= 1/2, is exact as well; the result lies
+// within the setup's range (raster::kMaxWindowCoordinate), well inside int32.
+HWY_INLINE Int32Vec snap(FloatVec v) {
+  const FloatTag df;
+  const FloatVec d = hn::Mul(v, hn::Set(df, static_cast<float>(raster::kSubpixelScale)));
+  const FloatVec whole = hn::Trunc(d);
+  const FloatVec away = hn::IfThenElse(d < hn::Zero(df), hn::Set(df, -1.0f), hn::Set(df, 1.0f));
+  const FloatMask rounds_away = hn::Abs(hn::Sub(d, whole)) >= hn::Set(df, 0.5f);
+  return hn::ConvertTo(Int32Tag(), hn::Add(whole, hn::IfThenElseZero(rounds_away, away)));
+}
+
+// `with_color`: its front colour too (every corner of Gouraud, the provoking one of flat).
+HWY_INLINE Corner gather_corner(const WindowVertex* window, const VertexCodes* codes,
+                                Int32Vec vertex, bool with_color) {
+  const FloatTag df;
+  const Int32Tag di;
+  const float* base = reinterpret_cast<const float*>(window);
+  const Int32Vec fields = hn::Mul(vertex, hn::Set(di, layout::kStride));
+  const auto field = [&](int offset) {
+    return hn::GatherIndex(df, base, hn::Add(fields, hn::Set(di, offset)));
+  };
+  Corner c;
+  c.x = field(layout::kX);
+  c.y = field(layout::kX + 1);
+  c.z = field(layout::kZ);
+  c.inv_w = field(layout::kInvW);
+  for (int ch = 0; ch < 4; ++ch) c.color[ch] = with_color ? field(layout::kColor + ch) : c.x;
+  const auto* code_bytes = reinterpret_cast<const std::int32_t*>(codes);
+  const Int32Vec offsets = hn::Mul(vertex, hn::Set(di, static_cast<int>(sizeof(VertexCodes))));
+  c.codes = hn::GatherOffset(di, code_bytes, offsets);
+  c.codes_from_guard = hn::GatherOffset(di, code_bytes, hn::Add(offsets, hn::Set(di, 1)));
+  c.snapped_x = snap(c.x);
+  c.snapped_y = snap(c.y);
+  return c;
+}
+
+// a - b, held to +-2^12: exact for the triangles the lanes settle (tiny_layout::kMaxExtent),
+// and no overflow in the products of the others' lanes, whose results are not used.
+HWY_INLINE Int32Vec bounded_difference(Int32Vec a, Int32Vec b) {
+  const Int32Tag di;
+  constexpr int kBound = 1 << 12;
+  return hn::Min(hn::Max(hn::Sub(a, b), hn::Set(di, -kBound)), hn::Set(di, kBound));
+}
+
+// The lanes' candidate pixel s (0..3) of a bounding box w pixels wide, in
+// for_each_covered_pixel's order (rows from the bottom, columns from the left): its column
+// and row from the box's first pixel. Only s < w h is a candidate (w h <= 4).
+HWY_INLINE void candidate_offset(int s, Int32Vec w, Int32Vec& column, Int32Vec& row) {
+  const Int32Tag di;
+  const Int32Vec zero = hn::Zero(di), one = hn::Set(di, 1);
+  const auto wider_than = [&](int k) { return hn::Gt(w, hn::Set(di, k)); };
+  switch (s) {
+    case 0:
+      column = zero;
+      row = zero;
+      return;
+    case 1:  // (1, 0), or (0, 1) in a column
+      column = hn::IfThenElseZero(wider_than(1), one);
+      row = hn::IfThenZeroElse(wider_than(1), one);
+      return;
+    case 2:  // (2, 0), (0, 1) of a 2-wide box, (0, 2) in a column
+      column = hn::IfThenElseZero(wider_than(2), hn::Set(di, 2));
+      row = hn::IfThenZeroElse(wider_than(2), hn::IfThenElse(wider_than(1), one, hn::Set(di, 2)));
+      return;
+    default:  // (3, 0), (1, 1) of a 2-wide box, (0, 3) in a column (a 3-wide box has 3)
+      column =
+          hn::IfThenElse(wider_than(3), hn::Set(di, 3), hn::IfThenElseZero(wider_than(1), one));
+      row = hn::IfThenZeroElse(wider_than(3), hn::IfThenElse(wider_than(1), one, hn::Set(di, 3)));
+      return;
+  }
+}
+
+void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes, std::uint32_t first,
+                          std::size_t n, TinyBatch& out) {
+  const FloatTag df;
+  const Int32Tag di;
+  const PixelTag du;
+  const std::size_t lanes_total = hn::Lanes(df);
+  const DrawState& state = ctx.state;
+  const bool gouraud = state.shading == ShadingModel::Gouraud;
+  const bool ccw = state.front_face == FrontFace::CCW;
+  const bool cull_front = cull::is_culled(true, state.cull);
+  const bool cull_back = cull::is_culled(false, state.cull);
+  const bool back_colors = shade::back_colors_used(state);
+  const Int32Vec zero = hn::Zero(di), one = hn::Set(di, 1);
+  const Int32Mask every = hn::FirstN(di, lanes_total), none = hn::FirstN(di, 0);
+  out.accepted = out.culled = out.rasterized = 0;
+
+  for (std::size_t t0 = 0; t0 < n; t0 += lanes_total) {
+    const std::size_t m = std::min(lanes_total, n - t0);
+    const Int32Mask live = hn::FirstN(di, m);
+    // Lanes past the last triangle take the first one's corners (read, never settled).
+    const Int32Vec triangle = hn::IfThenElseZero(live, hn::Iota(di, static_cast<int>(t0)));
+    const Int32Vec corner0 =
+        hn::Add(hn::Set(di, static_cast<int>(first)), hn::Mul(triangle, hn::Set(di, 3)));
+    Corner v[3];
+    for (int k = 0; k < 3; ++k) {
+      v[k] = gather_corner(ctx.window_vertices.data(), codes, hn::Add(corner0, hn::Set(di, k)),
+                           gouraud || k == 2);
+    }
+
+    // prepare_triangle's trivial accept: every corner valid and windowed, none beyond the
+    // guard band or a user plane, not all beyond one view-volume plane. Anything else is the
+    // scalar path's (rejection, clipping, an unplaceable corner).
+    const Int32Vec all = hn::And(hn::And(v[0].codes, v[1].codes), v[2].codes);
+    const Int32Vec any = hn::Or(hn::Or(v[0].codes, v[1].codes), v[2].codes);
+    const Int32Vec all_from_guard =
+        hn::And(hn::And(v[0].codes_from_guard, v[1].codes_from_guard), v[2].codes_from_guard);
+    const Int32Mask accepted = hn::And(
+        hn::And(live, hn::Eq(hn::And(all, hn::Set(di, 0x010000FF)), hn::Set(di, 0x01000000))),
+        hn::And(hn::Eq(hn::And(any, hn::Set(di, 0x00FFFF00)), zero),
+                hn::Ne(hn::And(all_from_guard, hn::Set(di, 0x01000000)), zero)));
+
+    // Facing from cull::twice_signed_area in double, its sign as -1, 0 or 1.
+    DoubleVec sign_parts[kParts];
+    for (int p = 0; p < kParts; ++p) {
+      const DoubleTag dd;
+      const DoubleVec ax = part_as_double(v[0].x, p), ay = part_as_double(v[0].y, p);
+      const DoubleVec abx = hn::Sub(part_as_double(v[1].x, p), ax);
+      const DoubleVec aby = hn::Sub(part_as_double(v[1].y, p), ay);
+      const DoubleVec acx = hn::Sub(part_as_double(v[2].x, p), ax);
+      const DoubleVec acy = hn::Sub(part_as_double(v[2].y, p), ay);
+      const DoubleVec area = hn::Sub(hn::Mul(abx, acy), hn::Mul(aby, acx));
+      sign_parts[p] = hn::IfThenElse(area > hn::Zero(dd), hn::Set(dd, 1.0),
+                                     hn::IfThenElseZero(area < hn::Zero(dd), hn::Set(dd, -1.0)));
+    }
+    const FloatVec sign = join_as_float(sign_parts);
+    const Int32Mask has_area = hn::RebindMask(di, hn::Ne(sign, hn::Zero(df)));
+    const Int32Mask front = hn::RebindMask(di, ccw ? sign > hn::Zero(df) : sign < hn::Zero(df));
+    const Int32Mask culled = hn::And(has_area, hn::Or(hn::And(front, cull_front ? every : none),
+                                                      hn::AndNot(front, cull_back ? every : none)));
+    const Int32Mask faces = hn::AndNot(culled, has_area);  // goes on to the setup
+
+    // raster::setup_triangle on the snapped corners.
+    Int32Vec x[3], y[3];
+    for (int k = 0; k < 3; ++k) {
+      x[k] = v[k].snapped_x;
+      y[k] = v[k].snapped_y;
+    }
+    const Int32Vec min_x = hn::Min(hn::Min(x[0], x[1]), x[2]);
+    const Int32Vec max_x = hn::Max(hn::Max(x[0], x[1]), x[2]);
+    const Int32Vec min_y = hn::Min(hn::Min(y[0], y[1]), y[2]);
+    const Int32Vec max_y = hn::Max(hn::Max(y[0], y[1]), y[2]);
+    const Int32Vec extent_limit = hn::Set(di, layout::kMaxExtent);
+    // (Highway 1.0 has no <= or >= of integer lanes: not >, not <.)
+    const Int32Mask narrow = hn::Not(hn::Or(hn::Gt(hn::Sub(max_x, min_x), extent_limit),
+                                            hn::Gt(hn::Sub(max_y, min_y), extent_limit)));
+    const Int32Vec twice_area =
+        hn::Sub(hn::Mul(bounded_difference(x[1], x[0]), bounded_difference(y[2], y[0])),
+                hn::Mul(bounded_difference(y[1], y[0]), bounded_difference(x[2], x[0])));
+    const Int32Mask clockwise = hn::Lt(twice_area, zero);  // swap corners 1 and 2
+    const Int32Mask snapped_area = hn::Ne(twice_area, zero);
+    const FloatMask clockwise_f = hn::RebindMask(df, clockwise);
+    for (Int32Vec* c : {x, y}) {
+      const Int32Vec c1 = c[1];
+      c[1] = hn::IfThenElse(clockwise, c[2], c[1]);
+      c[2] = hn::IfThenElse(clockwise, c1, c[2]);
+    }
+    const auto swap_floats = [&](FloatVec Corner::*field) {
+      const FloatVec f1 = v[1].*field;
+      v[1].*field = hn::IfThenElse(clockwise_f, v[2].*field, v[1].*field);
+      v[2].*field = hn::IfThenElse(clockwise_f, f1, v[2].*field);
+    };
+    const FloatVec flat_red = v[2].color[0], flat_green = v[2].color[1], flat_blue = v[2].color[2],
+                   flat_alpha = v[2].color[3];
+    swap_floats(&Corner::z);
+    swap_floats(&Corner::inv_w);
+    for (int ch = 0; ch < 4 && gouraud; ++ch) {
+      const FloatVec c1 = v[1].color[ch];
+      v[1].color[ch] = hn::IfThenElse(clockwise_f, v[2].color[ch], v[1].color[ch]);
+      v[2].color[ch] = hn::IfThenElse(clockwise_f, c1, v[2].color[ch]);
+    }
+    const Int32Vec area = hn::Abs(twice_area);
+
+    // The edges: a = y_i - y_j, b = x_j - x_i, the tie-break bias 0 for a left or bottom
+    // edge (a > 0, or a == 0 and b > 0), else -1.
+    Int32Vec edge_a[3], edge_b[3], bias[3];
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      edge_a[i] = bounded_difference(y[i], y[j]);
+      edge_b[i] = bounded_difference(x[j], x[i]);
+      const Int32Mask owns = hn::Or(hn::Gt(edge_a[i], zero),
+                                    hn::And(hn::Eq(edge_a[i], zero), hn::Gt(edge_b[i], zero)));
+      bias[i] = hn::IfThenZeroElse(owns, hn::Set(di, -1));
+    }
+    // The candidate pixels: centres within the snapped box, in the clip rectangle.
+    const Int32Vec half = hn::Set(di, raster::kHalfPixel);
+    const PixelRect& clip = ctx.clip_rect;
+    const Int32Vec box_x0 =
+        hn::Max(hn::Neg(hn::ShiftRight<raster::kSubpixelBits>(hn::Neg(hn::Sub(min_x, half)))),
+                hn::Set(di, clip.x0));
+    const Int32Vec box_x1 =
+        hn::Min(hn::Add(hn::ShiftRight<raster::kSubpixelBits>(hn::Sub(max_x, half)), one),
+                hn::Set(di, clip.x1));
+    const Int32Vec box_y0 =
+        hn::Max(hn::Neg(hn::ShiftRight<raster::kSubpixelBits>(hn::Neg(hn::Sub(min_y, half)))),
+                hn::Set(di, clip.y0));
+    const Int32Vec box_y1 =
+        hn::Min(hn::Add(hn::ShiftRight<raster::kSubpixelBits>(hn::Sub(max_y, half)), one),
+                hn::Set(di, clip.y1));
+    const Int32Mask has_box = hn::And(hn::Lt(box_x0, box_x1), hn::Lt(box_y0, box_y1));
+    const Int32Vec box_w = hn::Min(hn::Max(hn::Sub(box_x1, box_x0), zero), hn::Set(di, 64));
+    const Int32Vec box_h = hn::Min(hn::Max(hn::Sub(box_y1, box_y0), zero), hn::Set(di, 64));
+    const Int32Vec candidates = hn::Mul(box_w, box_h);
+    const Int32Mask set_up = hn::And(hn::And(faces, snapped_area), has_box);
+
+    // Which triangles are the scalar path's: facing ones needing the back colours (which a
+    // window vertex does not hold; draws of separate triangles have none: pipeline.cpp), too
+    // wide for the lanes' integers, or set up with more candidates than a tiny triangle has.
+    const Int32Mask back_needed = back_colors ? hn::Not(front) : none;
+    const Int32Mask scalar =
+        hn::Or(hn::Not(accepted),
+               hn::Or(hn::And(faces, hn::Or(back_needed, hn::Not(narrow))),
+                      hn::And(set_up, hn::Gt(candidates, hn::Set(di, kMaxPreparedFragments)))));
+    const Int32Mask settled = hn::AndNot(scalar, accepted);
+    const Int32Mask drawn = hn::And(settled, set_up);
+    out.accepted += static_cast<std::uint32_t>(hn::CountTrue(di, settled));
+    out.culled += static_cast<std::uint32_t>(hn::CountTrue(di, hn::And(settled, culled)));
+    out.rasterized += static_cast<std::uint32_t>(hn::CountTrue(di, drawn));
+
+    // The weight planes at the box's first pixel, over twice the area in double.
+    Int32Vec column[kMaxPreparedFragments], row[kMaxPreparedFragments];
+    Int32Mask covered[kMaxPreparedFragments];
+    Int32Vec edge_at_first[3];
+    for (int s = 0; s < kMaxPreparedFragments; ++s) {
+      candidate_offset(s, box_w, column[s], row[s]);
+      const Int32Vec px =
+          hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(hn::Add(box_x0, column[s])), half);
+      const Int32Vec py =
+          hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(hn::Add(box_y0, row[s])), half);
+      covered[s] = hn::And(drawn, hn::Lt(hn::Set(di, s), candidates));
+      for (int i = 0; i < 3; ++i) {
+        // E_i = a (px - x_i) + b (py - y_i): the setup's a px + b py + c, exactly.
+        const Int32Vec e = hn::Add(hn::Mul(edge_a[i], bounded_difference(px, x[i])),
+                                   hn::Mul(edge_b[i], bounded_difference(py, y[i])));
+        if (s == 0) edge_at_first[i] = e;
+        covered[s] = hn::AndNot(hn::Lt(hn::Add(e, bias[i]), zero), covered[s]);
+      }
+    }
+    FloatVec base[3], step_x[3], step_y[3];
+    {
+      DoubleVec base_parts[3][kParts], dx_parts[3][kParts], dy_parts[3][kParts];
+      const DoubleTag dd;
+      for (int p = 0; p < kParts; ++p) {
+        const DoubleVec inv_area = hn::Div(hn::Set(dd, 1.0), part_as_double(area, p));
+        for (int k = 0; k < 3; ++k) {
+          const int e = (k + 1) % 3;  // the edge opposite vertex k
+          base_parts[k][p] = hn::Mul(part_as_double(edge_at_first[e], p), inv_area);
+          dx_parts[k][p] =
+              hn::Mul(part_as_double(hn::ShiftLeft<raster::kSubpixelBits>(edge_a[e]), p), inv_area);
+          dy_parts[k][p] =
+              hn::Mul(part_as_double(hn::ShiftLeft<raster::kSubpixelBits>(edge_b[e]), p), inv_area);
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        base[k] = join_as_float(base_parts[k]);
+        step_x[k] = join_as_float(dx_parts[k]);
+        step_y[k] = join_as_float(dy_parts[k]);
+      }
+    }
+
+    // fragment_of at each covered candidate: screen weights (base + dy row) + dx column, the
+    // depth (z0 + s1 dz1) + s2 dz2 quantised, the colour (perspective weights for Gouraud,
+    // the provoking corner's, the last before any swap, for flat).
+    const FloatVec z0 = v[0].z, dz1 = hn::Sub(v[1].z, z0), dz2 = hn::Sub(v[2].z, z0);
+    PixelVec flat = hn::Zero(du);
+    if (!gouraud) {
+      const FloatVec channel[4] = {flat_red, flat_green, flat_blue, flat_alpha};
+      for (int ch = 0; ch < 4; ++ch) {
+        flat = hn::Or(flat, hn::ShiftLeftSame(channel_bits(channel[ch]), 8 * ch));
+      }
+    }
+    const FloatVec colors[3][4] = {{v[0].color[0], v[0].color[1], v[0].color[2], v[0].color[3]},
+                                   {v[1].color[0], v[1].color[1], v[1].color[2], v[1].color[3]},
+                                   {v[2].color[0], v[2].color[1], v[2].color[2], v[2].color[3]}};
+    Int32Vec covered_bits = zero;
+    for (int s = 0; s < kMaxPreparedFragments; ++s) {
+      covered_bits = hn::Or(covered_bits, hn::IfThenElseZero(covered[s], hn::Set(di, 1 << s)));
+      if (hn::AllFalse(di, covered[s])) continue;
+      const FloatVec offset_x = hn::ConvertTo(df, column[s]);
+      const FloatVec offset_y = hn::ConvertTo(df, row[s]);
+      FloatVec screen[3];
+      for (int k = 0; k < 3; ++k) {
+        screen[k] =
+            hn::Add(hn::Add(base[k], hn::Mul(step_y[k], offset_y)), hn::Mul(step_x[k], offset_x));
+      }
+      FloatVec z = hn::Add(hn::Add(z0, hn::Mul(screen[1], dz1)), hn::Mul(screen[2], dz2));
+      z = hn::Add(z, hn::Zero(df));  // the polygon offset, 0
+      const FloatVec depth = quantised_depth_lanes(ctx.span_state, z);
+      PixelVec color = flat;
+      if (gouraud) {
+        FloatVec perspective[3] = {hn::Mul(screen[0], v[0].inv_w), hn::Mul(screen[1], v[1].inv_w),
+                                   hn::Mul(screen[2], v[2].inv_w)};
+        const FloatVec inv_sum = hn::Div(
+            hn::Set(df, 1.0f), hn::Add(hn::Add(perspective[0], perspective[1]), perspective[2]));
+        for (FloatVec& w : perspective) w = hn::Mul(w, inv_sum);
+        color = gouraud_color(perspective, colors);
+      }
+      const PixelVec px = hn::BitCast(du, hn::Add(box_x0, column[s]));
+      const PixelVec py = hn::BitCast(du, hn::Add(box_y0, row[s]));
+      static_assert(sizeof(PreparedFragment) == 4 * sizeof(std::uint32_t));
+      hn::StoreInterleaved4(px, py, hn::BitCast(du, depth), color, du,
+                            reinterpret_cast<std::uint32_t*>(&out.fragment[s][t0]));
+    }
+
+    // Each lane's outcome and covered candidates.
+    const Int32Vec outcome =
+        hn::IfThenElse(scalar, hn::Set(di, static_cast<int>(TinyOutcome::Scalar)),
+                       hn::IfThenElse(hn::Ne(covered_bits, zero),
+                                      hn::Set(di, static_cast<int>(TinyOutcome::Fragments)),
+                                      hn::Set(di, static_cast<int>(TinyOutcome::Finished))));
+    HWY_ALIGN std::int32_t outcome_lanes[kMaxLanes], covered_lanes[kMaxLanes];
+    hn::Store(outcome, di, outcome_lanes);
+    hn::Store(covered_bits, di, covered_lanes);
+    for (std::size_t i = 0; i < m; ++i) {
+      out.outcome[t0 + i] = static_cast<TinyOutcome>(outcome_lanes[i]);
+      out.covered[t0 + i] = static_cast<std::uint8_t>(covered_lanes[i]);
+    }
+  }
+}
+
+}  // namespace softgl::pipeline::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace softgl::pipeline {
+
+HWY_EXPORT(PrepareTinyTriangles);
+
+bool prepares_tiny_triangles(const DrawContext& ctx) {
+  const ShadingModel shading = ctx.state.shading;
+  // Every gathered field's index (vertex * 16 + field) fits int32.
+  constexpr std::size_t kMaxVertices = std::size_t{1} << 26;
+  return prepares_triangles(ctx) && shading != ShadingModel::Phong &&
+         !ctx.state.polygon_offset_fill && ctx.window_vertices.size() < kMaxVertices;
+}
+
+void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes, std::uint32_t first,
+                            std::size_t n, TinyBatch& out) {
+  HWY_DYNAMIC_DISPATCH(PrepareTinyTriangles)(ctx, codes, first, n, out);
+}
+
+}  // namespace softgl::pipeline
+#endif

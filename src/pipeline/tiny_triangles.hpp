@@ -1,0 +1,51 @@
+#pragma once
+// Triangles of about a pixel prepared several at a time, one triangle a SIMD lane: what
+// prepare_triangle (primitive_stages.hpp) does with a flat or Gouraud triangle of a tiled
+// draw whose candidate pixels are at most kMaxPreparedFragments — the trivial accept by the
+// outcodes, facing and culling, the snapped setup, the exact coverage of its candidate
+// centres and the shading of the covered ones — in the same integer and IEEE operations in
+// the same order, so every fragment and count is the one prepare_triangle makes. A triangle
+// the lanes cannot settle so (clipping, a larger or longer triangle, the back colours of
+// two-sided lighting) is left to prepare_triangle.
+//
+// Why: 1M separate tiny triangles spend about half their frame in prepare_triangle and its
+// setup one at a time (callgrind, docs/PERFORMANCE.md), nearly all of it on triangles that
+// end culled, cover no centre, or give a fragment or two.
+#include <cstddef>
+#include <cstdint>
+
+#include "pipeline/primitive_stages.hpp"
+
+namespace softgl::pipeline {
+
+// How many triangles prepare_tiny_triangles takes at a time: a whole number of vectors for
+// every target (1, 4, 8 or 16 lanes).
+inline constexpr std::size_t kTinyBatch = 16;
+
+enum class TinyOutcome : std::uint8_t {
+  Scalar,     // not settled in lanes: prepare_triangle, as if the lanes had not seen it
+  Finished,   // nothing to draw (rejected by facing, degenerate, off the target, no centre)
+  Fragments,  // fragment[s][i] for each bit s of covered[i], in that order
+};
+
+struct TinyBatch {
+  TinyOutcome outcome[kTinyBatch];
+  std::uint8_t covered[kTinyBatch];  // bit s: candidate s is covered (Fragments)
+  // By candidate, then triangle: each candidate's fragments of a vector of triangles are
+  // stored at once (x, y, depth, colour interleaved).
+  PreparedFragment fragment[kMaxPreparedFragments][kTinyBatch];
+  // prepare_triangle's counts for the triangles settled here (none for the Scalar ones).
+  std::uint32_t accepted = 0, culled = 0, rasterized = 0;
+};
+
+// Whether prepare_tiny_triangles serves the draw: prepares_triangles, flat or Gouraud shading,
+// no polygon offset, and window vertex indices that its gathers can address.
+bool prepares_tiny_triangles(const DrawContext& ctx);
+
+// The triangles i = 0..n-1 (n <= kTinyBatch) of corners first + 3i, first + 3i + 1,
+// first + 3i + 2 of ctx.window_vertices and `codes` (separate triangles, the last corner
+// provoking), into `out`.
+void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes, std::uint32_t first,
+                            std::size_t n, TinyBatch& out);
+
+}  // namespace softgl::pipeline
