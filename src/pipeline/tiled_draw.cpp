@@ -180,6 +180,12 @@ namespace {
 // triangles (tiny_1m, one thread: 256 at a time was slower, 2048 and 4096 no faster).
 constexpr std::size_t kSeparateTrianglesAtATime = 1024;
 
+// An indexed draw's primitives are offered to the lanes (tiny_triangles.hpp) again this many
+// primitives after a batch of them left most to the scalar path: meshes of larger triangles
+// (the bunny, the 1M sphere) would pay for the lanes and then for prepare_triangle, while the
+// lanes' gathers cost more cycles than the instructions show.
+constexpr std::size_t kSkipLanesAfterScalarBatch = 8 * kTinyBatch;
+
 // draw_primitives_tiled, or with `separate` draw_separate_triangles_tiled (`primitives` then
 // unused): false when a separate triangle needs clipping, before anything is drawn.
 bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
@@ -210,7 +216,9 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   // primitives every draw).
   if (owner.size() < primitives.size()) owner.resize(primitives.size());
   const bool prepare = prepares_triangles(ctx);
-  const bool tiny_lanes = separate != nullptr && prepares_tiny_triangles(ctx);
+  // Tiny triangles settled kTinyBatch at a time in lanes (tiny_triangles.hpp), the rest one
+  // at a time.
+  const bool tiny_lanes = prepare && prepares_tiny_triangles(ctx);
   if (separate != nullptr && !prepare) return false;
   std::atomic<bool> needs_clipping{false};  // a separate triangle: drawn the usual way
   if (prepare && records.size() < chunks) records.resize(chunks);
@@ -231,11 +239,29 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       std::uint32_t prepared = 0;
       TinyFragments tiny;
       TinyBatch lanes;
+      TinyCorners corners;
+      // The primitives of `corners` through the lanes, with their counts.
+      const auto settle_in_lanes = [&](const std::span<const VertexCodes> of, std::size_t n) {
+        prepare_tiny_triangles(counting, of.data(), corners, n, lanes);
+        DrawStats& counts = *counting.primitive_stats;
+        counts.primitives_trivially_accepted += lanes.accepted;
+        counts.triangles_culled += lanes.culled;
+        counts.triangles_rasterized += lanes.rasterized;
+      };
       // A prepared fragment, to the tile of its pixel.
       const auto bin_fragment = [&](const PreparedFragment& f) {
         const auto entry = static_cast<std::uint32_t>(chunk_fragments->size());
         chunk_fragments->push_back(f);
         bins.add(chunk, tiles_of_bounds(grid, {f.x, f.y, f.x + 1, f.y + 1}), kFragmentBit | entry);
+      };
+      // Bins the fragments of primitive j of the lanes' batch; false: it is the scalar path's.
+      const auto bin_settled = [&](std::size_t j) {
+        if (lanes.outcome[j] == TinyOutcome::Fragments) {
+          for (int s = 0; s < kMaxPreparedFragments; ++s) {
+            if ((lanes.covered[j] >> s) & 1u) bin_fragment(lanes.fragment[s][j]);
+          }
+        }
+        return lanes.outcome[j] != TinyOutcome::Scalar;
       };
       // Bins what prepare_triangle made of a triangle; false: it needs the general path.
       const auto bin_prepared = [&](Preparation p, const PreparedTriangle& record) {
@@ -264,23 +290,17 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
             // rest of them one at a time.
             const std::size_t n = std::min(kTinyBatch, b1 - i);
             const auto first = static_cast<std::uint32_t>(3 * (i - b0));
+            const auto triangle_at = [&](std::size_t j) {
+              const auto v = static_cast<std::uint32_t>(first + 3 * j);
+              return assembly::Primitive{{v, v + 1, v + 2}, v + 2, 3, 0b111};
+            };
             if (tiny_lanes) {
-              prepare_tiny_triangles(counting, batch.data(), first, n, lanes);
-              DrawStats& counts = *counting.primitive_stats;
-              counts.primitives_trivially_accepted += lanes.accepted;
-              counts.triangles_culled += lanes.culled;
-              counts.triangles_rasterized += lanes.rasterized;
+              for (std::size_t j = 0; j < n; ++j) corners.set(j, triangle_at(j));
+              settle_in_lanes(batch, n);
             }
             for (std::size_t j = 0; j < n; ++j) {
-              const TinyOutcome outcome = tiny_lanes ? lanes.outcome[j] : TinyOutcome::Scalar;
-              if (outcome == TinyOutcome::Fragments) {
-                for (int s = 0; s < kMaxPreparedFragments; ++s) {
-                  if ((lanes.covered[j] >> s) & 1u) bin_fragment(lanes.fragment[s][j]);
-                }
-              }
-              if (outcome != TinyOutcome::Scalar) continue;
-              const auto v = static_cast<std::uint32_t>(first + 3 * j);
-              const assembly::Primitive triangle{{v, v + 1, v + 2}, v + 2, 3, 0b111};
+              if (tiny_lanes && bin_settled(j)) continue;
+              const assembly::Primitive triangle = triangle_at(j);
               PreparedTriangle& record = (*chunk_records)[prepared];
               const Preparation p = prepare_triangle(counting, {}, batch, triangle, record, &tiny);
               if (!bin_prepared(p, record)) {
@@ -293,22 +313,35 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         }
         continue;
       }
-      for (std::size_t i = begin; i < end; ++i) {
-        if (chunk_records != nullptr && primitives[i].count == 3) {
-          PreparedTriangle& record = (*chunk_records)[prepared];
-          const Preparation p =
-              prepare_triangle(counting, vertices, codes, primitives[i], record, &tiny);
-          if (p == Preparation::Finished) continue;
-          if (bin_prepared(p, record)) continue;
+      std::size_t lanes_resume = begin;  // skip_lanes_after
+      for (std::size_t i0 = begin; i0 < end; i0 += kTinyBatch) {
+        const std::size_t n = std::min(kTinyBatch, end - i0);
+        const bool in_lanes = tiny_lanes && i0 >= lanes_resume;
+        if (in_lanes) {
+          for (std::size_t j = 0; j < n; ++j) corners.set(j, primitives[i0 + j]);
+          settle_in_lanes(codes, n);
+          std::size_t scalar = 0;
+          for (std::size_t j = 0; j < n; ++j) scalar += lanes.outcome[j] == TinyOutcome::Scalar;
+          if (2 * scalar > n) lanes_resume = i0 + kSkipLanesAfterScalarBatch;
         }
-        const TileRange r = tiles_of(ctx, grid, codes, primitives[i]);
-        if (r.skipped) continue;
-        if (r.rejected) {
-          ++chunk_stats[chunk].primitives_trivially_rejected;  // as the serial loop counts it
-          continue;
+        for (std::size_t i = i0; i < i0 + n; ++i) {
+          if (in_lanes && bin_settled(i - i0)) continue;
+          if (chunk_records != nullptr && primitives[i].count == 3) {
+            PreparedTriangle& record = (*chunk_records)[prepared];
+            const Preparation p =
+                prepare_triangle(counting, vertices, codes, primitives[i], record, &tiny);
+            if (p == Preparation::Finished) continue;
+            if (bin_prepared(p, record)) continue;
+          }
+          const TileRange r = tiles_of(ctx, grid, codes, primitives[i]);
+          if (r.skipped) continue;
+          if (r.rejected) {
+            ++chunk_stats[chunk].primitives_trivially_rejected;  // as the serial loop counts it
+            continue;
+          }
+          owner[i] = static_cast<std::uint32_t>(r.ty0 * grid.columns + r.tx0);
+          bins.add(chunk, r, static_cast<std::uint32_t>(i));
         }
-        owner[i] = static_cast<std::uint32_t>(r.ty0 * grid.columns + r.tx0);
-        bins.add(chunk, r, static_cast<std::uint32_t>(i));
       }
     }
   });

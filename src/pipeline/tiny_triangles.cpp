@@ -82,12 +82,22 @@ HWY_INLINE FloatVec join_as_float(const DoubleVec parts[kParts]) {
 #endif
 }
 
-// One corner of a vector of triangles, gathered from its window vertex and codes.
+// One corner of a vector of triangles, gathered from its window vertex and codes: first what
+// the accept, facing and setup read, the rest (gather_shading) only for a vector that has a
+// triangle to shade.
 struct Corner {
   FloatVec x, y, z, inv_w, color[4];
   Int32Vec codes, codes_from_guard;  // the two words of tiny_layout
   Int32Vec snapped_x, snapped_y;
 };
+
+// Field `offset` (in floats) of the window vertices `vertex`.
+HWY_INLINE FloatVec gather_field(const WindowVertex* window, Int32Vec vertex, int offset) {
+  const Int32Tag di;
+  const Int32Vec fields = hn::Mul(vertex, hn::Set(di, layout::kStride));
+  return hn::GatherIndex(FloatTag(), reinterpret_cast<const float*>(window),
+                         hn::Add(fields, hn::Set(di, offset)));
+}
 
 // raster::snap_to_subpixel in float: d = 256 v is exact, and its rounding half away from
 // zero, trunc(d) plus the sign where |d - trunc(d)| >= 1/2, is exact as well; the result lies
@@ -101,22 +111,12 @@ HWY_INLINE Int32Vec snap(FloatVec v) {
   return hn::ConvertTo(Int32Tag(), hn::Add(whole, hn::IfThenElseZero(rounds_away, away)));
 }
 
-// `with_color`: its front colour too (every corner of Gouraud, the provoking one of flat).
 HWY_INLINE Corner gather_corner(const WindowVertex* window, const VertexCodes* codes,
-                                Int32Vec vertex, bool with_color) {
-  const FloatTag df;
+                                Int32Vec vertex) {
   const Int32Tag di;
-  const float* base = reinterpret_cast<const float*>(window);
-  const Int32Vec fields = hn::Mul(vertex, hn::Set(di, layout::kStride));
-  const auto field = [&](int offset) {
-    return hn::GatherIndex(df, base, hn::Add(fields, hn::Set(di, offset)));
-  };
   Corner c;
-  c.x = field(layout::kX);
-  c.y = field(layout::kX + 1);
-  c.z = field(layout::kZ);
-  c.inv_w = field(layout::kInvW);
-  for (int ch = 0; ch < 4; ++ch) c.color[ch] = with_color ? field(layout::kColor + ch) : c.x;
+  c.x = gather_field(window, vertex, layout::kX);
+  c.y = gather_field(window, vertex, layout::kX + 1);
   const auto* code_bytes = reinterpret_cast<const std::int32_t*>(codes);
   const Int32Vec offsets = hn::Mul(vertex, hn::Set(di, static_cast<int>(sizeof(VertexCodes))));
   c.codes = hn::GatherOffset(di, code_bytes, offsets);
@@ -124,6 +124,16 @@ HWY_INLINE Corner gather_corner(const WindowVertex* window, const VertexCodes* c
   c.snapped_x = snap(c.x);
   c.snapped_y = snap(c.y);
   return c;
+}
+
+// The corner's depth and 1 / w, and with `with_color` its front colour (Gouraud).
+HWY_INLINE void gather_shading(const WindowVertex* window, Int32Vec vertex, bool with_color,
+                               Corner& c) {
+  c.z = gather_field(window, vertex, layout::kZ);
+  c.inv_w = gather_field(window, vertex, layout::kInvW);
+  for (int ch = 0; ch < 4; ++ch) {
+    c.color[ch] = with_color ? gather_field(window, vertex, layout::kColor + ch) : c.x;
+  }
 }
 
 // a - b, held to +-2^12: exact for the triangles the lanes settle (tiny_layout::kMaxExtent),
@@ -162,8 +172,8 @@ HWY_INLINE void candidate_offset(int s, Int32Vec w, Int32Vec& column, Int32Vec& 
   }
 }
 
-void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes, std::uint32_t first,
-                          std::size_t n, TinyBatch& out) {
+void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
+                          const TinyCorners& corners, std::size_t n, TinyBatch& out) {
   const FloatTag df;
   const Int32Tag di;
   const PixelTag du;
@@ -180,16 +190,44 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes, std:
 
   for (std::size_t t0 = 0; t0 < n; t0 += lanes_total) {
     const std::size_t m = std::min(lanes_total, n - t0);
-    const Int32Mask live = hn::FirstN(di, m);
-    // Lanes past the last triangle take the first one's corners (read, never settled).
-    const Int32Vec triangle = hn::IfThenElseZero(live, hn::Iota(di, static_cast<int>(t0)));
-    const Int32Vec corner0 =
-        hn::Add(hn::Set(di, static_cast<int>(first)), hn::Mul(triangle, hn::Set(di, 3)));
-    Corner v[3];
+    // Lanes past the last primitive, and those of points and lines, take the first
+    // primitive's corners (read, never settled).
+    const auto load_index = [&](const std::uint32_t* lanes) {
+      return hn::BitCast(di, hn::Load(du, lanes + t0));
+    };
+    const Int32Vec provoking = load_index(corners.provoking);
+    const Int32Mask live =
+        hn::AndNot(hn::Eq(provoking, hn::Set(di, static_cast<int>(TinyCorners::kNoTriangle))),
+                   hn::FirstN(di, m));
+    Int32Vec index[3];
     for (int k = 0; k < 3; ++k) {
-      v[k] = gather_corner(ctx.window_vertices.data(), codes, hn::Add(corner0, hn::Set(di, k)),
-                           gouraud || k == 2);
+      index[k] = hn::IfThenElse(live, load_index(corners.corner[k]),
+                                hn::Set(di, static_cast<int>(corners.corner[0][0])));
     }
+    const WindowVertex* window = ctx.window_vertices.data();
+    Corner v[3];
+    for (int k = 0; k < 3; ++k) v[k] = gather_corner(window, codes, index[k]);
+    // Flat takes the provoking vertex's front colour from its window vertex when it is a
+    // corner (else the triangle is the scalar path's: prepare_triangle reads the varyings).
+    const Int32Mask corner_provokes =
+        hn::Or(hn::Or(hn::Eq(provoking, index[0]), hn::Eq(provoking, index[1])),
+               hn::Eq(provoking, index[2]));
+    // Each lane's outcome and covered candidates; what is not Scalar is Fragments where a
+    // candidate is covered, else Finished.
+    const auto settle = [&](Int32Mask scalar, Int32Vec covered_bits) {
+      const Int32Vec outcome =
+          hn::IfThenElse(scalar, hn::Set(di, static_cast<int>(TinyOutcome::Scalar)),
+                         hn::IfThenElse(hn::Ne(covered_bits, zero),
+                                        hn::Set(di, static_cast<int>(TinyOutcome::Fragments)),
+                                        hn::Set(di, static_cast<int>(TinyOutcome::Finished))));
+      HWY_ALIGN std::int32_t outcome_lanes[kMaxLanes], covered_lanes[kMaxLanes];
+      hn::Store(outcome, di, outcome_lanes);
+      hn::Store(covered_bits, di, covered_lanes);
+      for (std::size_t i = 0; i < m; ++i) {
+        out.outcome[t0 + i] = static_cast<TinyOutcome>(outcome_lanes[i]);
+        out.covered[t0 + i] = static_cast<std::uint8_t>(covered_lanes[i]);
+      }
+    };
 
     // prepare_triangle's trivial accept: every corner valid and windowed, none beyond the
     // guard band or a user plane, not all beyond one view-volume plane. Anything else is the
@@ -222,6 +260,12 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes, std:
     const Int32Mask culled = hn::And(has_area, hn::Or(hn::And(front, cull_front ? every : none),
                                                       hn::AndNot(front, cull_back ? every : none)));
     const Int32Mask faces = hn::AndNot(culled, has_area);  // goes on to the setup
+    if (hn::AllFalse(di, faces)) {  // all culled, degenerate or the scalar path's
+      out.accepted += static_cast<std::uint32_t>(hn::CountTrue(di, accepted));
+      out.culled += static_cast<std::uint32_t>(hn::CountTrue(di, hn::And(accepted, culled)));
+      settle(hn::Not(accepted), zero);
+      continue;
+    }
 
     // raster::setup_triangle on the snapped corners.
     Int32Vec x[3], y[3];
@@ -242,25 +286,10 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes, std:
                 hn::Mul(bounded_difference(y[1], y[0]), bounded_difference(x[2], x[0])));
     const Int32Mask clockwise = hn::Lt(twice_area, zero);  // swap corners 1 and 2
     const Int32Mask snapped_area = hn::Ne(twice_area, zero);
-    const FloatMask clockwise_f = hn::RebindMask(df, clockwise);
     for (Int32Vec* c : {x, y}) {
       const Int32Vec c1 = c[1];
       c[1] = hn::IfThenElse(clockwise, c[2], c[1]);
       c[2] = hn::IfThenElse(clockwise, c1, c[2]);
-    }
-    const auto swap_floats = [&](FloatVec Corner::*field) {
-      const FloatVec f1 = v[1].*field;
-      v[1].*field = hn::IfThenElse(clockwise_f, v[2].*field, v[1].*field);
-      v[2].*field = hn::IfThenElse(clockwise_f, f1, v[2].*field);
-    };
-    const FloatVec flat_red = v[2].color[0], flat_green = v[2].color[1], flat_blue = v[2].color[2],
-                   flat_alpha = v[2].color[3];
-    swap_floats(&Corner::z);
-    swap_floats(&Corner::inv_w);
-    for (int ch = 0; ch < 4 && gouraud; ++ch) {
-      const FloatVec c1 = v[1].color[ch];
-      v[1].color[ch] = hn::IfThenElse(clockwise_f, v[2].color[ch], v[1].color[ch]);
-      v[2].color[ch] = hn::IfThenElse(clockwise_f, c1, v[2].color[ch]);
     }
     const Int32Vec area = hn::Abs(twice_area);
 
@@ -297,18 +326,42 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes, std:
     const Int32Mask set_up = hn::And(hn::And(faces, snapped_area), has_box);
 
     // Which triangles are the scalar path's: facing ones needing the back colours (which a
-    // window vertex does not hold; draws of separate triangles have none: pipeline.cpp), too
-    // wide for the lanes' integers, or set up with more candidates than a tiny triangle has.
+    // window vertex does not hold) or a flat colour from the varyings, too wide for the lanes'
+    // integers, or set up with more candidates than a tiny triangle has.
     const Int32Mask back_needed = back_colors ? hn::Not(front) : none;
+    const Int32Mask color_elsewhere = gouraud ? none : hn::Not(corner_provokes);
     const Int32Mask scalar =
         hn::Or(hn::Not(accepted),
-               hn::Or(hn::And(faces, hn::Or(back_needed, hn::Not(narrow))),
+               hn::Or(hn::And(faces, hn::Or(hn::Or(back_needed, color_elsewhere), hn::Not(narrow))),
                       hn::And(set_up, hn::Gt(candidates, hn::Set(di, kMaxPreparedFragments)))));
     const Int32Mask settled = hn::AndNot(scalar, accepted);
     const Int32Mask drawn = hn::And(settled, set_up);
     out.accepted += static_cast<std::uint32_t>(hn::CountTrue(di, settled));
     out.culled += static_cast<std::uint32_t>(hn::CountTrue(di, hn::And(settled, culled)));
     out.rasterized += static_cast<std::uint32_t>(hn::CountTrue(di, drawn));
+    if (hn::AllFalse(di, drawn)) {  // nothing to shade
+      settle(scalar, zero);
+      continue;
+    }
+
+    // The shading's corners, in the setup's counter-clockwise order.
+    for (int k = 0; k < 3; ++k) gather_shading(window, index[k], gouraud, v[k]);
+    const FloatMask clockwise_f = hn::RebindMask(df, clockwise);
+    const auto swap_floats = [&](FloatVec& f1, FloatVec& f2) {
+      const FloatVec first_one = f1;
+      f1 = hn::IfThenElse(clockwise_f, f2, f1);
+      f2 = hn::IfThenElse(clockwise_f, first_one, f2);
+    };
+    swap_floats(v[1].z, v[2].z);
+    swap_floats(v[1].inv_w, v[2].inv_w);
+    for (int ch = 0; ch < 4 && gouraud; ++ch) swap_floats(v[1].color[ch], v[2].color[ch]);
+    FloatVec flat_channel[4] = {hn::Zero(df), hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+    if (!gouraud) {
+      const Int32Vec from = hn::IfThenElse(corner_provokes, provoking, index[0]);
+      for (int ch = 0; ch < 4; ++ch) {
+        flat_channel[ch] = gather_field(window, from, layout::kColor + ch);
+      }
+    }
 
     // The weight planes at the box's first pixel, over twice the area in double.
     Int32Vec column[kMaxPreparedFragments], row[kMaxPreparedFragments];
@@ -357,9 +410,8 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes, std:
     const FloatVec z0 = v[0].z, dz1 = hn::Sub(v[1].z, z0), dz2 = hn::Sub(v[2].z, z0);
     PixelVec flat = hn::Zero(du);
     if (!gouraud) {
-      const FloatVec channel[4] = {flat_red, flat_green, flat_blue, flat_alpha};
       for (int ch = 0; ch < 4; ++ch) {
-        flat = hn::Or(flat, hn::ShiftLeftSame(channel_bits(channel[ch]), 8 * ch));
+        flat = hn::Or(flat, hn::ShiftLeftSame(channel_bits(flat_channel[ch]), 8 * ch));
       }
     }
     const FloatVec colors[3][4] = {{v[0].color[0], v[0].color[1], v[0].color[2], v[0].color[3]},
@@ -395,19 +447,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes, std:
                             reinterpret_cast<std::uint32_t*>(&out.fragment[s][t0]));
     }
 
-    // Each lane's outcome and covered candidates.
-    const Int32Vec outcome =
-        hn::IfThenElse(scalar, hn::Set(di, static_cast<int>(TinyOutcome::Scalar)),
-                       hn::IfThenElse(hn::Ne(covered_bits, zero),
-                                      hn::Set(di, static_cast<int>(TinyOutcome::Fragments)),
-                                      hn::Set(di, static_cast<int>(TinyOutcome::Finished))));
-    HWY_ALIGN std::int32_t outcome_lanes[kMaxLanes], covered_lanes[kMaxLanes];
-    hn::Store(outcome, di, outcome_lanes);
-    hn::Store(covered_bits, di, covered_lanes);
-    for (std::size_t i = 0; i < m; ++i) {
-      out.outcome[t0 + i] = static_cast<TinyOutcome>(outcome_lanes[i]);
-      out.covered[t0 + i] = static_cast<std::uint8_t>(covered_lanes[i]);
-    }
+    settle(scalar, covered_bits);
   }
 }
 
@@ -427,9 +467,9 @@ bool prepares_tiny_triangles(const DrawContext& ctx) {
          !ctx.state.polygon_offset_fill && ctx.window_vertices.size() < kMaxVertices;
 }
 
-void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes, std::uint32_t first,
-                            std::size_t n, TinyBatch& out) {
-  HWY_DYNAMIC_DISPATCH(PrepareTinyTriangles)(ctx, codes, first, n, out);
+void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes,
+                            const TinyCorners& corners, std::size_t n, TinyBatch& out) {
+  HWY_DYNAMIC_DISPATCH(PrepareTinyTriangles)(ctx, codes, corners, n, out);
 }
 
 }  // namespace softgl::pipeline

@@ -38,14 +38,30 @@ struct TinyBatch {
   std::uint32_t accepted = 0, culled = 0, rasterized = 0;
 };
 
+// The vertices of kTinyBatch primitives, indices into ctx.window_vertices and the codes:
+// corner[k][i] is corner k of primitive i, provoking[i] its provoking vertex, or kNoTriangle
+// for a point or line (left to the scalar path).
+struct TinyCorners {
+  static constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
+  alignas(64) std::uint32_t corner[3][kTinyBatch];
+  alignas(64) std::uint32_t provoking[kTinyBatch];
+
+  // Primitive i's vertices.
+  void set(std::size_t i, const assembly::Primitive& p) {
+    for (int k = 0; k < 3; ++k) corner[k][i] = p.v[k];
+    provoking[i] = p.count == 3 ? p.provoking : kNoTriangle;
+  }
+};
+
 // Whether prepare_tiny_triangles serves the draw: prepares_triangles, flat or Gouraud shading,
 // no polygon offset, and window vertex indices that its gathers can address.
 bool prepares_tiny_triangles(const DrawContext& ctx);
 
-// The triangles i = 0..n-1 (n <= kTinyBatch) of corners first + 3i, first + 3i + 1,
-// first + 3i + 2 of ctx.window_vertices and `codes` (separate triangles, the last corner
-// provoking), into `out`.
-void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes, std::uint32_t first,
-                            std::size_t n, TinyBatch& out);
+// The primitives i = 0..n-1 (n <= kTinyBatch) of `corners`, with their vertices' window
+// vertices in ctx.window_vertices and codes in `codes`, into `out`. A flat triangle whose
+// provoking vertex is not one of its corners is the scalar path's (its colour is in the
+// varyings).
+void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes,
+                            const TinyCorners& corners, std::size_t n, TinyBatch& out);
 
 }  // namespace softgl::pipeline

@@ -25,6 +25,7 @@ struct Scene {
   test::Vertices vertices;
   std::vector<glm::vec2> texcoords;
   std::shared_ptr<Texture2D> texture;  // what state.texture.texture points at, or null
+  std::vector<std::uint32_t> indices;  // drawn through these, or in order when empty
 };
 
 // A 32 x 32 trilinear texture of random texels (shared by the scenes that texture).
@@ -121,6 +122,7 @@ DrawCall call_of(const Scene& scene) {
     call.vertices.texcoords = {&scene.texcoords[0].x, 2, sizeof(glm::vec2), scene.texcoords.size()};
   }
   call.vertices.vertex_count = v.positions.size();
+  call.vertices.indices = scene.indices;
   return call;
 }
 
@@ -336,6 +338,56 @@ Scene tiny_lanes_scene(std::uint32_t seed, int width, int height) {
 
 TEST(Threads, TinyTrianglesPreparedInLanesAreTheSerialLoops) {
   expect_tiles_draw_the_serial_loops(tiny_lanes_scene, 32, 300);
+}
+
+// tiny_lanes_scene through indices, which the tiled draw prepares from the draw's window
+// vertices (its indexed path, not the separate triangles'): in order or shuffled a triangle at
+// a time, two-sided lighting in half the scenes (back faces take their back colours from the
+// varyings: the scalar path's), and in a third of them as parallelogram quads, whose first
+// triangle's provoking vertex (the quad's last) is not one of its corners.
+Scene tiny_lanes_indexed_scene(std::uint32_t seed, int width, int height) {
+  Scene s = tiny_lanes_scene(seed, width, height);
+  std::mt19937 rng(seed * 7u + 11u);
+  s.state.lighting = seed % 4 != 3;
+  s.state.light.two_sided = seed % 2 == 0;
+  s.state.light.back.diffuse = glm::vec4(0.2f, 0.9f, 0.3f, 1.0f);
+  const std::size_t triangles = s.vertices.positions.size() / 3;
+  if (seed % 3 == 1) {  // the triangle (a, b, c) as the quad a, b, b + c - a, c
+    s.type = PrimitiveType::Quads;
+    test::Vertices quads;
+    // Drawn within the view volume: a draw that needs clipping splits its quads along v1-v3
+    // (assembly::QuadSplit), where v3 is a corner of both halves.
+    const glm::vec4 inside(0.42f, 0.42f, 1.0f, 1.0f);
+    for (std::size_t t = 0; t < triangles; ++t) {
+      const std::size_t a = 3 * t, b = a + 1, c = a + 2;
+      const glm::vec4 pa = s.vertices.positions[a] * inside;
+      const glm::vec4 pb = s.vertices.positions[b] * inside;
+      const glm::vec4 pc = s.vertices.positions[c] * inside;
+      const glm::vec4 corners[4] = {pa, pb, pb + pc - pa, pc};
+      const std::size_t from[4] = {a, b, c, c};
+      for (int k = 0; k < 4; ++k) {
+        quads.positions.emplace_back(glm::vec3(corners[k]), 1.0f);
+        quads.colors.push_back(s.vertices.colors[from[k]] * (k == 3 ? 0.5f : 1.0f));
+        quads.normals.push_back(s.vertices.normals[from[k]]);
+      }
+    }
+    s.vertices = quads;
+    s.texcoords.assign(s.vertices.positions.size(), glm::vec2(0.0f));
+  }
+  const std::size_t per = s.type == PrimitiveType::Quads ? 4 : 3;
+  std::vector<std::uint32_t> order(s.vertices.positions.size() / per);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+  if (seed % 2 == 1) std::shuffle(order.begin(), order.end(), rng);
+  for (const std::uint32_t primitive : order) {
+    for (std::size_t k = 0; k < per; ++k) {
+      s.indices.push_back(static_cast<std::uint32_t>(primitive * per + k));
+    }
+  }
+  return s;
+}
+
+TEST(Threads, TinyIndexedTrianglesPreparedInLanesAreTheSerialLoops) {
+  expect_tiles_draw_the_serial_loops(tiny_lanes_indexed_scene, 24, 300);
 }
 
 TEST(Threads, TinyTrianglesAllCulledInLanesAreCountedAsTheSerialLoopCountsThem) {
