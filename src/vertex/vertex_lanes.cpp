@@ -166,20 +166,25 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
   hn::Store(packed_codes, di, code_words);
   hn::Store(hn::IfThenElseZero(hn::RebindMask(di, windowed), hn::Set(di, 1)), di, windowed_lanes);
   hn::StoreInterleaved4(x, y, z, inv_w, df, window_xyzw);
+  // Read once: the byte stores below may alias anything, so the compiler would reload these
+  // every vertex.
+  clip::VertexCodes* const codes = screen.codes + (first - screen.first);
+  WindowVertex* const window = screen.window + (first - screen.first);
+  const bool user_planes = m.planes.user_enabled != 0, eye_copies = m.eye_copies;
   for (std::size_t i = 0; i < n; ++i) {
-    clip::VertexCodes& code = screen.codes[first + i - screen.first];
+    clip::VertexCodes& code = codes[i];
     std::memcpy(static_cast<void*>(&code), code_words + i, 4);
     code.windowed = windowed_lanes[i] != 0;
-    if (m.planes.user_enabled != 0) {
+    if (user_planes) {
       glm::vec4 c;
       std::memcpy(static_cast<void*>(&c), v.clip + 4 * i, sizeof(c));
       code.user = clip::compute_user_outcode(c, m.planes);
     }
-    WindowVertex& w = screen.window[first + i - screen.first];
+    WindowVertex& w = window[i];
     std::memcpy(static_cast<void*>(&w.xy), window_xyzw + 4 * i, 4 * sizeof(float));  // xy z 1/w
     w.varyings = out != nullptr ? &out[first + i].varyings : nullptr;
     std::memcpy(static_cast<void*>(&w.front_color), v.front + 4 * i, sizeof(w.front_color));
-    if (m.eye_copies) {
+    if (eye_copies) {
       std::memcpy(static_cast<void*>(&w.eye_position), v.position + 3 * i, sizeof(w.eye_position));
       std::memcpy(static_cast<void*>(&w.eye_normal), v.normal + 3 * i, sizeof(w.eye_normal));
     }
