@@ -256,7 +256,11 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       };
       // Bins the fragments of primitive j of the lanes' batch; false: it is the scalar path's.
       const auto bin_settled = [&](std::size_t j) {
-        if (lanes.outcome[j] == TinyOutcome::Fragments) {
+        if (lanes.outcome[j] == TinyOutcome::Prepared) {
+          PreparedTriangle& record = (*chunk_records)[prepared];
+          record = lanes.record[j];
+          bins.add(chunk, tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
+        } else if (lanes.outcome[j] == TinyOutcome::Fragments) {
           for (int s = 0; s < kMaxPreparedFragments; ++s) {
             if ((lanes.covered[j] >> s) & 1u) bin_fragment(lanes.fragment[s][j]);
           }
@@ -319,6 +323,14 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         const bool in_lanes = tiny_lanes && i0 >= lanes_resume;
         if (in_lanes) {
           for (std::size_t j = 0; j < n; ++j) corners.set(j, primitives[i0 + j]);
+          // The next batch's window vertices, fetched while this one is settled: in a mesh's
+          // order they miss the cache, and the lanes' gathers wait for them (prefetching
+          // their codes too measured no better).
+          for (std::size_t i = i0 + n; i < std::min(end, i0 + 2 * n); ++i) {
+            for (const std::uint32_t v : primitives[i].v) {
+              __builtin_prefetch(&ctx.window_vertices[v]);
+            }
+          }
           settle_in_lanes(codes, n);
           std::size_t scalar = 0;
           for (std::size_t j = 0; j < n; ++j) scalar += lanes.outcome[j] == TinyOutcome::Scalar;

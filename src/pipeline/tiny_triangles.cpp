@@ -172,6 +172,82 @@ HWY_INLINE void candidate_offset(int s, Int32Vec w, Int32Vec& column, Int32Vec& 
   }
 }
 
+// The PreparedTriangle records of the `prepared` lanes (prepare_triangle's span_shading_of,
+// span_geometry_of and edges; the fields a flat or Gouraud triangle's shading reads) into
+// records[lane]: the lanes' values through arrays, a record a lane. c = -(a x + b y) of each
+// edge in 64 bits from the snapped corners.
+HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int32Vec y[3],
+                              const Int32Vec edge_a[3], const Int32Vec edge_b[3],
+                              const Int32Vec bias[3], Int32Vec box_x0, Int32Vec box_x1,
+                              Int32Vec box_y0, Int32Vec box_y1, const FloatVec base[3],
+                              const FloatVec step_x[3], const FloatVec step_y[3], const Corner v[3],
+                              const FloatVec colors[3][4], PixelVec flat, bool gouraud,
+                              PreparedTriangle* records) {
+  const FloatTag df;
+  const Int32Tag di;
+  const PixelTag du;
+  HWY_ALIGN std::int32_t ints[19][kMaxLanes];
+  HWY_ALIGN float floats[27][kMaxLanes];  // ... z0 dz1 dz2 at 12..14, colours from 15
+  HWY_ALIGN std::uint32_t flat_lanes[kMaxLanes], lane_bits[kMaxLanes];
+  for (int k = 0; k < 3; ++k) {
+    hn::Store(x[k], di, ints[k]);
+    hn::Store(y[k], di, ints[3 + k]);
+    hn::Store(edge_a[k], di, ints[6 + k]);
+    hn::Store(edge_b[k], di, ints[9 + k]);
+    hn::Store(bias[k], di, ints[12 + k]);
+    hn::Store(base[k], df, floats[k]);
+    hn::Store(step_x[k], df, floats[3 + k]);
+    hn::Store(step_y[k], df, floats[6 + k]);
+    hn::Store(v[k].inv_w, df, floats[9 + k]);
+  }
+  hn::Store(box_x0, di, ints[15]);
+  hn::Store(box_x1, di, ints[16]);
+  hn::Store(box_y0, di, ints[17]);
+  hn::Store(box_y1, di, ints[18]);
+  hn::Store(v[0].z, df, floats[12]);
+  hn::Store(hn::Sub(v[1].z, v[0].z), df, floats[13]);
+  hn::Store(hn::Sub(v[2].z, v[0].z), df, floats[14]);
+  if (gouraud) {
+    for (int k = 0; k < 3; ++k) {
+      for (int ch = 0; ch < 4; ++ch) hn::Store(colors[k][ch], df, floats[15 + 4 * k + ch]);
+    }
+  }
+  hn::Store(flat, du, flat_lanes);
+  hn::Store(hn::VecFromMask(du, hn::RebindMask(du, prepared)), du, lane_bits);
+  for (std::size_t i = 0; i < hn::Lanes(df); ++i) {
+    if (lane_bits[i] == 0) continue;
+    PreparedTriangle& r = records[i];
+    SpanTriangle& t = r.span;
+    t.weights.x0 = ints[15][i];
+    t.weights.y0 = ints[17][i];
+    for (int k = 0; k < 3; ++k) {
+      t.weights.base[k] = floats[k][i];
+      t.weights.dx[k] = floats[3 + k][i];
+      t.weights.dy[k] = floats[6 + k][i];
+      t.inv_w[k] = floats[9 + k][i];
+    }
+    t.z0 = floats[12][i];
+    t.dz1 = floats[13][i];
+    t.dz2 = floats[14][i];
+    t.depth_offset = 0.0f;  // no polygon offset (prepares_tiny_triangles)
+    if (gouraud) {
+      t.shading = SpanShading::Gouraud;
+      for (int value = 0; value < 12; ++value) t.vertex_values[value] = floats[15 + value][i];
+    } else {
+      t.shading = SpanShading::Flat;
+      t.flat_color = flat_lanes[i];
+    }
+    r.edge_biases = 0;
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t a = ints[6 + k][i], b = ints[9 + k][i];
+      r.edge[k] = {a, b, -(std::int64_t{a} * ints[k][i] + std::int64_t{b} * ints[3 + k][i])};
+      if (ints[12 + k][i] != 0) r.edge_biases |= static_cast<std::uint8_t>(1u << k);
+    }
+    r.bounds = {ints[15][i], ints[17][i], ints[16][i], ints[18][i]};
+    r.small = true;  // within kMaxExtent, below kSmallTriangleSize (is_small)
+  }
+}
+
 void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
                           const TinyCorners& corners, std::size_t n, TinyBatch& out) {
   const FloatTag df;
@@ -214,12 +290,14 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
                hn::Eq(provoking, index[2]));
     // Each lane's outcome and covered candidates; what is not Scalar is Fragments where a
     // candidate is covered, else Finished.
-    const auto settle = [&](Int32Mask scalar, Int32Vec covered_bits) {
+    const auto settle = [&](Int32Mask scalar, Int32Vec covered_bits, Int32Mask prepared) {
+      const auto as_lanes = [&](TinyOutcome o) { return hn::Set(di, static_cast<int>(o)); };
       const Int32Vec outcome =
-          hn::IfThenElse(scalar, hn::Set(di, static_cast<int>(TinyOutcome::Scalar)),
-                         hn::IfThenElse(hn::Ne(covered_bits, zero),
-                                        hn::Set(di, static_cast<int>(TinyOutcome::Fragments)),
-                                        hn::Set(di, static_cast<int>(TinyOutcome::Finished))));
+          hn::IfThenElse(scalar, as_lanes(TinyOutcome::Scalar),
+                         hn::IfThenElse(prepared, as_lanes(TinyOutcome::Prepared),
+                                        hn::IfThenElse(hn::Ne(covered_bits, zero),
+                                                       as_lanes(TinyOutcome::Fragments),
+                                                       as_lanes(TinyOutcome::Finished))));
       HWY_ALIGN std::int32_t outcome_lanes[kMaxLanes], covered_lanes[kMaxLanes];
       hn::Store(outcome, di, outcome_lanes);
       hn::Store(covered_bits, di, covered_lanes);
@@ -263,7 +341,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     if (hn::AllFalse(di, faces)) {  // all culled, degenerate or the scalar path's
       out.accepted += static_cast<std::uint32_t>(hn::CountTrue(di, accepted));
       out.culled += static_cast<std::uint32_t>(hn::CountTrue(di, hn::And(accepted, culled)));
-      settle(hn::Not(accepted), zero);
+      settle(hn::Not(accepted), zero, none);
       continue;
     }
 
@@ -332,15 +410,17 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     const Int32Mask color_elsewhere = gouraud ? none : hn::Not(corner_provokes);
     const Int32Mask scalar =
         hn::Or(hn::Not(accepted),
-               hn::Or(hn::And(faces, hn::Or(hn::Or(back_needed, color_elsewhere), hn::Not(narrow))),
-                      hn::And(set_up, hn::Gt(candidates, hn::Set(di, kMaxPreparedFragments)))));
+               hn::And(faces, hn::Or(hn::Or(back_needed, color_elsewhere), hn::Not(narrow))));
     const Int32Mask settled = hn::AndNot(scalar, accepted);
+    // Set up: tiny ones to shade here, the others to prepare (a PreparedTriangle record).
     const Int32Mask drawn = hn::And(settled, set_up);
+    const Int32Mask prepared =
+        hn::And(drawn, hn::Gt(candidates, hn::Set(di, kMaxPreparedFragments)));
     out.accepted += static_cast<std::uint32_t>(hn::CountTrue(di, settled));
     out.culled += static_cast<std::uint32_t>(hn::CountTrue(di, hn::And(settled, culled)));
     out.rasterized += static_cast<std::uint32_t>(hn::CountTrue(di, drawn));
-    if (hn::AllFalse(di, drawn)) {  // nothing to shade
-      settle(scalar, zero);
+    if (hn::AllFalse(di, drawn)) {  // nothing to shade or prepare
+      settle(scalar, zero, none);
       continue;
     }
 
@@ -373,7 +453,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
           hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(hn::Add(box_x0, column[s])), half);
       const Int32Vec py =
           hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(hn::Add(box_y0, row[s])), half);
-      covered[s] = hn::And(drawn, hn::Lt(hn::Set(di, s), candidates));
+      covered[s] = hn::AndNot(prepared, hn::And(drawn, hn::Lt(hn::Set(di, s), candidates)));
       for (int i = 0; i < 3; ++i) {
         // E_i = a (px - x_i) + b (py - y_i): the setup's a px + b py + c, exactly.
         const Int32Vec e = hn::Add(hn::Mul(edge_a[i], bounded_difference(px, x[i])),
@@ -447,7 +527,11 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
                             reinterpret_cast<std::uint32_t*>(&out.fragment[s][t0]));
     }
 
-    settle(scalar, covered_bits);
+    if (!hn::AllFalse(di, prepared)) {
+      write_records(prepared, x, y, edge_a, edge_b, bias, box_x0, box_x1, box_y0, box_y1, base,
+                    step_x, step_y, v, colors, flat, gouraud, out.record + t0);
+    }
+    settle(scalar, covered_bits, prepared);
   }
 }
 

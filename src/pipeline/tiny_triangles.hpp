@@ -26,6 +26,7 @@ enum class TinyOutcome : std::uint8_t {
   Scalar,     // not settled in lanes: prepare_triangle, as if the lanes had not seen it
   Finished,   // nothing to draw (rejected by facing, degenerate, off the target, no centre)
   Fragments,  // fragment[s][i] for each bit s of covered[i], in that order
+  Prepared,   // record[i] holds it, as prepare_triangle's Preparation::Prepared
 };
 
 struct TinyBatch {
@@ -34,6 +35,7 @@ struct TinyBatch {
   // By candidate, then triangle: each candidate's fragments of a vector of triangles are
   // stored at once (x, y, depth, colour interleaved).
   PreparedFragment fragment[kMaxPreparedFragments][kTinyBatch];
+  PreparedTriangle record[kTinyBatch];
   // prepare_triangle's counts for the triangles settled here (none for the Scalar ones).
   std::uint32_t accepted = 0, culled = 0, rasterized = 0;
 };
