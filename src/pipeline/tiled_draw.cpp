@@ -241,8 +241,12 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       TinyBatch lanes;
       TinyCorners corners;
       // The primitives of `corners` through the lanes, with their counts.
+      std::uint32_t lanes_first_record = 0;  // the batch's first record
       const auto settle_in_lanes = [&](const std::span<const VertexCodes> of, std::size_t n) {
-        prepare_tiny_triangles(counting, of.data(), corners, n, lanes);
+        prepare_tiny_triangles(counting, of.data(), corners, n, lanes,
+                               chunk_records->data() + prepared);
+        lanes_first_record = prepared;
+        prepared += lanes.records;
         DrawStats& counts = *counting.primitive_stats;
         counts.primitives_trivially_accepted += lanes.accepted;
         counts.triangles_culled += lanes.culled;
@@ -257,9 +261,9 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       // Bins the fragments of primitive j of the lanes' batch; false: it is the scalar path's.
       const auto bin_settled = [&](std::size_t j) {
         if (lanes.outcome[j] == TinyOutcome::Prepared) {
-          PreparedTriangle& record = (*chunk_records)[prepared];
-          record = lanes.record[j];
-          bins.add(chunk, tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
+          const std::uint32_t record = lanes_first_record + lanes.record_slot[j];
+          bins.add(chunk, tiles_of_bounds(grid, (*chunk_records)[record].bounds),
+                   kRecordBit | record);
         } else if (lanes.outcome[j] == TinyOutcome::Fragments) {
           for (int s = 0; s < kMaxPreparedFragments; ++s) {
             if ((lanes.covered[j] >> s) & 1u) bin_fragment(lanes.fragment[s][j]);

@@ -174,15 +174,16 @@ HWY_INLINE void candidate_offset(int s, Int32Vec w, Int32Vec& column, Int32Vec& 
 
 // The PreparedTriangle records of the `prepared` lanes (prepare_triangle's span_shading_of,
 // span_geometry_of and edges; the fields a flat or Gouraud triangle's shading reads) into
-// records[lane]: the lanes' values through arrays, a record a lane. c = -(a x + b y) of each
-// edge in 64 bits from the snapped corners.
+// records[count++], the slot of each into slots[lane]: the lanes' values through arrays, a
+// record a lane. c = -(a x + b y) of each edge in 64 bits from the snapped corners.
 HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int32Vec y[3],
                               const Int32Vec edge_a[3], const Int32Vec edge_b[3],
                               const Int32Vec bias[3], Int32Vec box_x0, Int32Vec box_x1,
                               Int32Vec box_y0, Int32Vec box_y1, const FloatVec base[3],
                               const FloatVec step_x[3], const FloatVec step_y[3], const Corner v[3],
                               const FloatVec colors[3][4], PixelVec flat, bool gouraud,
-                              PreparedTriangle* records) {
+                              PreparedTriangle* records, std::uint32_t& count,
+                              std::uint8_t* slots) {
   const FloatTag df;
   const Int32Tag di;
   const PixelTag du;
@@ -207,16 +208,15 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
   hn::Store(v[0].z, df, floats[12]);
   hn::Store(hn::Sub(v[1].z, v[0].z), df, floats[13]);
   hn::Store(hn::Sub(v[2].z, v[0].z), df, floats[14]);
-  if (gouraud) {
-    for (int k = 0; k < 3; ++k) {
-      for (int ch = 0; ch < 4; ++ch) hn::Store(colors[k][ch], df, floats[15 + 4 * k + ch]);
-    }
+  for (int k = 0; k < 3; ++k) {  // read for Gouraud only (flat's are placeholders)
+    for (int ch = 0; ch < 4; ++ch) hn::Store(colors[k][ch], df, floats[15 + 4 * k + ch]);
   }
   hn::Store(flat, du, flat_lanes);
   hn::Store(hn::VecFromMask(du, hn::RebindMask(du, prepared)), du, lane_bits);
   for (std::size_t i = 0; i < hn::Lanes(df); ++i) {
     if (lane_bits[i] == 0) continue;
-    PreparedTriangle& r = records[i];
+    slots[i] = static_cast<std::uint8_t>(count);
+    PreparedTriangle& r = records[count++];
     SpanTriangle& t = r.span;
     t.weights.x0 = ints[15][i];
     t.weights.y0 = ints[17][i];
@@ -249,7 +249,8 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
 }
 
 void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
-                          const TinyCorners& corners, std::size_t n, TinyBatch& out) {
+                          const TinyCorners& corners, std::size_t n, TinyBatch& out,
+                          PreparedTriangle* records) {
   const FloatTag df;
   const Int32Tag di;
   const PixelTag du;
@@ -262,7 +263,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
   const bool back_colors = shade::back_colors_used(state);
   const Int32Vec zero = hn::Zero(di), one = hn::Set(di, 1);
   const Int32Mask every = hn::FirstN(di, lanes_total), none = hn::FirstN(di, 0);
-  out.accepted = out.culled = out.rasterized = 0;
+  out.accepted = out.culled = out.rasterized = out.records = 0;
 
   for (std::size_t t0 = 0; t0 < n; t0 += lanes_total) {
     const std::size_t m = std::min(lanes_total, n - t0);
@@ -529,7 +530,8 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
 
     if (!hn::AllFalse(di, prepared)) {
       write_records(prepared, x, y, edge_a, edge_b, bias, box_x0, box_x1, box_y0, box_y1, base,
-                    step_x, step_y, v, colors, flat, gouraud, out.record + t0);
+                    step_x, step_y, v, colors, flat, gouraud, records, out.records,
+                    out.record_slot + t0);
     }
     settle(scalar, covered_bits, prepared);
   }
@@ -552,8 +554,9 @@ bool prepares_tiny_triangles(const DrawContext& ctx) {
 }
 
 void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes,
-                            const TinyCorners& corners, std::size_t n, TinyBatch& out) {
-  HWY_DYNAMIC_DISPATCH(PrepareTinyTriangles)(ctx, codes, corners, n, out);
+                            const TinyCorners& corners, std::size_t n, TinyBatch& out,
+                            PreparedTriangle* records) {
+  HWY_DYNAMIC_DISPATCH(PrepareTinyTriangles)(ctx, codes, corners, n, out, records);
 }
 
 }  // namespace softgl::pipeline

@@ -26,7 +26,7 @@ enum class TinyOutcome : std::uint8_t {
   Scalar,     // not settled in lanes: prepare_triangle, as if the lanes had not seen it
   Finished,   // nothing to draw (rejected by facing, degenerate, off the target, no centre)
   Fragments,  // fragment[s][i] for each bit s of covered[i], in that order
-  Prepared,   // record[i] holds it, as prepare_triangle's Preparation::Prepared
+  Prepared,   // records[record_slot[i]] holds it, as Preparation::Prepared's `out`
 };
 
 struct TinyBatch {
@@ -35,7 +35,8 @@ struct TinyBatch {
   // By candidate, then triangle: each candidate's fragments of a vector of triangles are
   // stored at once (x, y, depth, colour interleaved).
   PreparedFragment fragment[kMaxPreparedFragments][kTinyBatch];
-  PreparedTriangle record[kTinyBatch];
+  std::uint8_t record_slot[kTinyBatch];  // Prepared: its record, from the caller's first
+  std::uint32_t records = 0;             // how many records were written
   // prepare_triangle's counts for the triangles settled here (none for the Scalar ones).
   std::uint32_t accepted = 0, culled = 0, rasterized = 0;
 };
@@ -60,10 +61,13 @@ struct TinyCorners {
 bool prepares_tiny_triangles(const DrawContext& ctx);
 
 // The primitives i = 0..n-1 (n <= kTinyBatch) of `corners`, with their vertices' window
-// vertices in ctx.window_vertices and codes in `codes`, into `out`. A flat triangle whose
+// vertices in ctx.window_vertices and codes in `codes`, into `out`; the records of the
+// Prepared ones into records[0 .. out.records - 1] (room for n), in primitive order, written
+// in place (a copy through the batch cost the bunny 5% of its frame). A flat triangle whose
 // provoking vertex is not one of its corners is the scalar path's (its colour is in the
 // varyings).
 void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes,
-                            const TinyCorners& corners, std::size_t n, TinyBatch& out);
+                            const TinyCorners& corners, std::size_t n, TinyBatch& out,
+                            PreparedTriangle* records);
 
 }  // namespace softgl::pipeline
