@@ -24,8 +24,12 @@ inline constexpr int kX = offsetof(WindowVertex, xy) / sizeof(float);
 inline constexpr int kZ = offsetof(WindowVertex, z) / sizeof(float);
 inline constexpr int kInvW = offsetof(WindowVertex, inv_w) / sizeof(float);
 inline constexpr int kColor = offsetof(WindowVertex, front_color) / sizeof(float);
+inline constexpr int kEyePosition = offsetof(WindowVertex, eye_position) / sizeof(float);
+inline constexpr int kEyeNormal = offsetof(WindowVertex, eye_normal) / sizeof(float);
 static_assert(sizeof(WindowVertex) % sizeof(float) == 0 && offsetof(WindowVertex, xy) == 0 &&
-              offsetof(WindowVertex, front_color) % sizeof(float) == 0);
+              offsetof(WindowVertex, front_color) % sizeof(float) == 0 &&
+              offsetof(WindowVertex, eye_position) % sizeof(float) == 0 &&
+              offsetof(WindowVertex, eye_normal) % sizeof(float) == 0);
 // A vertex's codes as two 32-bit words read from its first and second byte: (view volume,
 // guard band, user, valid) and (guard band, user, valid, windowed).
 static_assert(sizeof(VertexCodes) == 5 && offsetof(VertexCodes, view_volume) == 0 &&
@@ -87,6 +91,7 @@ HWY_INLINE FloatVec join_as_float(const DoubleVec parts[kParts]) {
 // triangle to shade.
 struct Corner {
   FloatVec x, y, z, inv_w, color[4];
+  FloatVec eye[6];  // Phong: the eye position and normal (the window vertex's copies)
   Int32Vec codes, codes_from_guard;  // the two words of tiny_layout
   Int32Vec snapped_x, snapped_y;
 };
@@ -126,13 +131,23 @@ HWY_INLINE Corner gather_corner(const WindowVertex* window, const VertexCodes* c
   return c;
 }
 
-// The corner's depth and 1 / w, and with `with_color` its front colour (Gouraud).
-HWY_INLINE void gather_shading(const WindowVertex* window, Int32Vec vertex, bool with_color,
+// The corner's depth and 1 / w, and what its shading interpolates: the front colour
+// (Gouraud) or the eye position and normal (Phong); zeros for what it does not read.
+HWY_INLINE void gather_shading(const WindowVertex* window, Int32Vec vertex, SpanShading shading,
                                Corner& c) {
+  const FloatTag df;
   c.z = gather_field(window, vertex, layout::kZ);
   c.inv_w = gather_field(window, vertex, layout::kInvW);
   for (int ch = 0; ch < 4; ++ch) {
-    c.color[ch] = with_color ? gather_field(window, vertex, layout::kColor + ch) : c.x;
+    c.color[ch] = shading == SpanShading::Gouraud
+                      ? gather_field(window, vertex, layout::kColor + ch)
+                      : hn::Zero(df);
+  }
+  for (int e = 0; e < 6; ++e) {
+    c.eye[e] = shading == SpanShading::Phong
+                   ? gather_field(window, vertex,
+                                  e < 3 ? layout::kEyePosition + e : layout::kEyeNormal + e - 3)
+                   : hn::Zero(df);
   }
 }
 
@@ -181,14 +196,15 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
                               const Int32Vec bias[3], Int32Vec box_x0, Int32Vec box_x1,
                               Int32Vec box_y0, Int32Vec box_y1, const FloatVec base[3],
                               const FloatVec step_x[3], const FloatVec step_y[3], const Corner v[3],
-                              const FloatVec colors[3][4], PixelVec flat, bool gouraud,
+                              const FloatVec colors[3][4], PixelVec flat, SpanShading shading,
                               PreparedTriangle* records, std::uint32_t& count,
                               std::uint8_t* slots) {
   const FloatTag df;
   const Int32Tag di;
   const PixelTag du;
   HWY_ALIGN std::int32_t ints[19][kMaxLanes];
-  HWY_ALIGN float floats[27][kMaxLanes];  // ... z0 dz1 dz2 at 12..14, colours from 15
+  // ... z0 dz1 dz2 at 12..14, colours from 15, Phong's eye positions and normals from 27
+  HWY_ALIGN float floats[45][kMaxLanes];
   HWY_ALIGN std::uint32_t flat_lanes[kMaxLanes], lane_bits[kMaxLanes];
   for (int k = 0; k < 3; ++k) {
     hn::Store(x[k], di, ints[k]);
@@ -208,8 +224,12 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
   hn::Store(v[0].z, df, floats[12]);
   hn::Store(hn::Sub(v[1].z, v[0].z), df, floats[13]);
   hn::Store(hn::Sub(v[2].z, v[0].z), df, floats[14]);
-  for (int k = 0; k < 3; ++k) {  // read for Gouraud only (flat's are placeholders)
+  for (int k = 0; k < 3; ++k) {  // read for the shading that uses them (the rest zeros)
     for (int ch = 0; ch < 4; ++ch) hn::Store(colors[k][ch], df, floats[15 + 4 * k + ch]);
+    for (int e = 0; e < 3; ++e) {  // SpanTriangle::vertex_values' Phong layout
+      hn::Store(v[k].eye[e], df, floats[27 + 3 * k + e]);
+      hn::Store(v[k].eye[3 + e], df, floats[27 + SpanTriangle::kEyeNormals + 3 * k + e]);
+    }
   }
   hn::Store(flat, du, flat_lanes);
   hn::Store(hn::VecFromMask(du, hn::RebindMask(du, prepared)), du, lane_bits);
@@ -230,11 +250,14 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
     t.dz1 = floats[13][i];
     t.dz2 = floats[14][i];
     t.depth_offset = 0.0f;  // no polygon offset (prepares_tiny_triangles)
-    if (gouraud) {
-      t.shading = SpanShading::Gouraud;
+    t.shading = shading;
+    if (shading == SpanShading::Gouraud) {
       for (int value = 0; value < 12; ++value) t.vertex_values[value] = floats[15 + value][i];
+    } else if (shading == SpanShading::Phong) {  // the front, as the lanes take no back faces
+      for (int value = 0; value < 18; ++value) t.vertex_values[value] = floats[27 + value][i];
+      t.side = 0;
+      t.flip_normal = false;
     } else {
-      t.shading = SpanShading::Flat;
       t.flat_color = flat_lanes[i];
     }
     r.edge_biases = 0;
@@ -257,6 +280,9 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
   const std::size_t lanes_total = hn::Lanes(df);
   const DrawState& state = ctx.state;
   const bool gouraud = state.shading == ShadingModel::Gouraud;
+  const bool phong = state.shading == ShadingModel::Phong;
+  const SpanShading shading =
+      gouraud ? SpanShading::Gouraud : (phong ? SpanShading::Phong : SpanShading::Flat);
   const bool ccw = state.front_face == FrontFace::CCW;
   const bool cull_front = cull::is_culled(true, state.cull);
   const bool cull_back = cull::is_culled(false, state.cull);
@@ -408,15 +434,17 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     // window vertex does not hold) or a flat colour from the varyings, too wide for the lanes'
     // integers, or set up with more candidates than a tiny triangle has.
     const Int32Mask back_needed = back_colors ? hn::Not(front) : none;
-    const Int32Mask color_elsewhere = gouraud ? none : hn::Not(corner_provokes);
+    const Int32Mask color_elsewhere =
+        shading == SpanShading::Flat ? hn::Not(corner_provokes) : none;
     const Int32Mask scalar =
         hn::Or(hn::Not(accepted),
                hn::And(faces, hn::Or(hn::Or(back_needed, color_elsewhere), hn::Not(narrow))));
     const Int32Mask settled = hn::AndNot(scalar, accepted);
     // Set up: tiny ones to shade here, the others to prepare (a PreparedTriangle record).
     const Int32Mask drawn = hn::And(settled, set_up);
-    const Int32Mask prepared =
-        hn::And(drawn, hn::Gt(candidates, hn::Set(di, kMaxPreparedFragments)));
+    // (Phong's tiny triangles that cover a centre get records too: prepare_triangle shades
+    // no Phong fragments while preparing, the tiles light only what passes the depth test.)
+    const Int32Mask large = hn::And(drawn, hn::Gt(candidates, hn::Set(di, kMaxPreparedFragments)));
     out.accepted += static_cast<std::uint32_t>(hn::CountTrue(di, settled));
     out.culled += static_cast<std::uint32_t>(hn::CountTrue(di, hn::And(settled, culled)));
     out.rasterized += static_cast<std::uint32_t>(hn::CountTrue(di, drawn));
@@ -426,7 +454,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     }
 
     // The shading's corners, in the setup's counter-clockwise order.
-    for (int k = 0; k < 3; ++k) gather_shading(window, index[k], gouraud, v[k]);
+    for (int k = 0; k < 3; ++k) gather_shading(window, index[k], shading, v[k]);
     const FloatMask clockwise_f = hn::RebindMask(df, clockwise);
     const auto swap_floats = [&](FloatVec& f1, FloatVec& f2) {
       const FloatVec first_one = f1;
@@ -436,8 +464,9 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     swap_floats(v[1].z, v[2].z);
     swap_floats(v[1].inv_w, v[2].inv_w);
     for (int ch = 0; ch < 4 && gouraud; ++ch) swap_floats(v[1].color[ch], v[2].color[ch]);
+    for (int e = 0; e < 6 && phong; ++e) swap_floats(v[1].eye[e], v[2].eye[e]);
     FloatVec flat_channel[4] = {hn::Zero(df), hn::Zero(df), hn::Zero(df), hn::Zero(df)};
-    if (!gouraud) {
+    if (shading == SpanShading::Flat) {
       const Int32Vec from = hn::IfThenElse(corner_provokes, provoking, index[0]);
       for (int ch = 0; ch < 4; ++ch) {
         flat_channel[ch] = gather_field(window, from, layout::kColor + ch);
@@ -454,7 +483,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
           hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(hn::Add(box_x0, column[s])), half);
       const Int32Vec py =
           hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(hn::Add(box_y0, row[s])), half);
-      covered[s] = hn::AndNot(prepared, hn::And(drawn, hn::Lt(hn::Set(di, s), candidates)));
+      covered[s] = hn::AndNot(large, hn::And(drawn, hn::Lt(hn::Set(di, s), candidates)));
       for (int i = 0; i < 3; ++i) {
         // E_i = a (px - x_i) + b (py - y_i): the setup's a px + b py + c, exactly.
         const Int32Vec e = hn::Add(hn::Mul(edge_a[i], bounded_difference(px, x[i])),
@@ -490,7 +519,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     // the provoking corner's, the last before any swap, for flat).
     const FloatVec z0 = v[0].z, dz1 = hn::Sub(v[1].z, z0), dz2 = hn::Sub(v[2].z, z0);
     PixelVec flat = hn::Zero(du);
-    if (!gouraud) {
+    if (shading == SpanShading::Flat) {
       for (int ch = 0; ch < 4; ++ch) {
         flat = hn::Or(flat, hn::ShiftLeftSame(channel_bits(flat_channel[ch]), 8 * ch));
       }
@@ -501,6 +530,9 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     Int32Vec covered_bits = zero;
     for (int s = 0; s < kMaxPreparedFragments; ++s) {
       covered_bits = hn::Or(covered_bits, hn::IfThenElseZero(covered[s], hn::Set(di, 1 << s)));
+    }
+    const Int32Mask prepared = phong ? hn::Or(large, hn::Ne(covered_bits, zero)) : large;
+    for (int s = 0; s < kMaxPreparedFragments && !phong; ++s) {
       if (hn::AllFalse(di, covered[s])) continue;
       const FloatVec offset_x = hn::ConvertTo(df, column[s]);
       const FloatVec offset_y = hn::ConvertTo(df, row[s]);
@@ -530,7 +562,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
 
     if (!hn::AllFalse(di, prepared)) {
       write_records(prepared, x, y, edge_a, edge_b, bias, box_x0, box_x1, box_y0, box_y1, base,
-                    step_x, step_y, v, colors, flat, gouraud, records, out.records,
+                    step_x, step_y, v, colors, flat, shading, records, out.records,
                     out.record_slot + t0);
     }
     settle(scalar, covered_bits, prepared);
@@ -546,11 +578,10 @@ namespace softgl::pipeline {
 HWY_EXPORT(PrepareTinyTriangles);
 
 bool prepares_tiny_triangles(const DrawContext& ctx) {
-  const ShadingModel shading = ctx.state.shading;
   // Every gathered field's index (vertex * 16 + field) fits int32.
   constexpr std::size_t kMaxVertices = std::size_t{1} << 26;
-  return prepares_triangles(ctx) && shading != ShadingModel::Phong &&
-         !ctx.state.polygon_offset_fill && ctx.window_vertices.size() < kMaxVertices;
+  return prepares_triangles(ctx) && !ctx.state.polygon_offset_fill &&
+         ctx.window_vertices.size() < kMaxVertices;
 }
 
 void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes,

@@ -1,12 +1,13 @@
 #pragma once
-// Triangles of about a pixel prepared several at a time, one triangle a SIMD lane: what
-// prepare_triangle (primitive_stages.hpp) does with a flat or Gouraud triangle of a tiled
-// draw whose candidate pixels are at most kMaxPreparedFragments — the trivial accept by the
-// outcodes, facing and culling, the snapped setup, the exact coverage of its candidate
-// centres and the shading of the covered ones — in the same integer and IEEE operations in
-// the same order, so every fragment and count is the one prepare_triangle makes. A triangle
-// the lanes cannot settle so (clipping, a larger or longer triangle, the back colours of
-// two-sided lighting) is left to prepare_triangle.
+// Small triangles prepared several at a time, one triangle a SIMD lane: what
+// prepare_triangle (primitive_stages.hpp) does with a triangle of a tiled draw whose corners
+// lie within a few pixels of each other — the trivial accept by the outcodes, facing and
+// culling, the snapped setup, and then either (flat or Gouraud, at most
+// kMaxPreparedFragments candidate pixels) the exact coverage of its candidate centres and the
+// shading of the covered ones, or its PreparedTriangle record — in the same integer and IEEE
+// operations in the same order, so every fragment, record and count is the one
+// prepare_triangle makes. A triangle the lanes cannot settle so (clipping, a longer triangle,
+// the back side of two-sided lighting) is left to prepare_triangle.
 //
 // Why: 1M separate tiny triangles spend about half their frame in prepare_triangle and its
 // setup one at a time (callgrind, docs/PERFORMANCE.md), nearly all of it on triangles that
@@ -56,8 +57,9 @@ struct TinyCorners {
   }
 };
 
-// Whether prepare_tiny_triangles serves the draw: prepares_triangles, flat or Gouraud shading,
-// no polygon offset, and window vertex indices that its gathers can address.
+// Whether prepare_tiny_triangles serves the draw: prepares_triangles (flat, Gouraud, or Phong
+// through the span loop), no polygon offset, and window vertex indices that its gathers can
+// address.
 bool prepares_tiny_triangles(const DrawContext& ctx);
 
 // The primitives i = 0..n-1 (n <= kTinyBatch) of `corners`, with their vertices' window

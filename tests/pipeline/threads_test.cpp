@@ -343,13 +343,19 @@ TEST(Threads, TinyTrianglesPreparedInLanesAreTheSerialLoops) {
 // tiny_lanes_scene through indices, which the tiled draw prepares from the draw's window
 // vertices (its indexed path, not the separate triangles'): in order or shuffled a triangle at
 // a time, two-sided lighting in half the scenes (back faces take their back colours from the
-// varyings: the scalar path's), and in a third of them as parallelogram quads, whose first
-// triangle's provoking vertex (the quad's last) is not one of its corners.
+// varyings: the scalar path's), Phong in a fifth, and in a third of them as parallelogram
+// quads, whose first triangle's provoking vertex (the quad's last) is not one of its corners.
 Scene tiny_lanes_indexed_scene(std::uint32_t seed, int width, int height) {
   Scene s = tiny_lanes_scene(seed, width, height);
   std::mt19937 rng(seed * 7u + 11u);
   s.state.lighting = seed % 4 != 3;
   s.state.light.two_sided = seed % 2 == 0;
+  if (seed % 5 == 2) {  // Phong through the span loop: records from the lanes, none shaded
+    s.state.shading = ShadingModel::Phong;
+    s.state.lighting = true;
+    s.state.light.front.shininess = 24.0f;
+    s.state.light.front.specular = glm::vec4(0.8f, 0.7f, 0.6f, 1.0f);
+  }
   s.state.light.back.diffuse = glm::vec4(0.2f, 0.9f, 0.3f, 1.0f);
   const std::size_t triangles = s.vertices.positions.size() / 3;
   if (seed % 3 == 1) {  // the triangle (a, b, c) as the quad a, b, b + c - a, c
