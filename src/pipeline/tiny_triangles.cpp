@@ -412,18 +412,18 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     // The candidate pixels: centres within the snapped box, in the clip rectangle.
     const Int32Vec half = hn::Set(di, raster::kHalfPixel);
     const PixelRect& clip = ctx.clip_rect;
-    const Int32Vec box_x0 =
-        hn::Max(hn::Neg(hn::ShiftRight<raster::kSubpixelBits>(hn::Neg(hn::Sub(min_x, half)))),
-                hn::Set(di, clip.x0));
-    const Int32Vec box_x1 =
-        hn::Min(hn::Add(hn::ShiftRight<raster::kSubpixelBits>(hn::Sub(max_x, half)), one),
-                hn::Set(di, clip.x1));
-    const Int32Vec box_y0 =
-        hn::Max(hn::Neg(hn::ShiftRight<raster::kSubpixelBits>(hn::Neg(hn::Sub(min_y, half)))),
-                hn::Set(di, clip.y0));
-    const Int32Vec box_y1 =
-        hn::Min(hn::Add(hn::ShiftRight<raster::kSubpixelBits>(hn::Sub(max_y, half)), one),
-                hn::Set(di, clip.y1));
+    // ceil((min - 1/2) / 256) and floor((max - 1/2) / 256) + 1 by arithmetic shifts, as
+    // raster::ceil_subpixels_to_pixels and floor_subpixels_to_pixels compute them.
+    const auto first_centre = [&](Int32Vec min, int clip_first) {
+      return hn::Max(hn::Neg(hn::ShiftRight<raster::kSubpixelBits>(hn::Neg(hn::Sub(min, half)))),
+                     hn::Set(di, clip_first));
+    };
+    const auto past_last_centre = [&](Int32Vec max, int clip_past) {
+      return hn::Min(hn::Add(hn::ShiftRight<raster::kSubpixelBits>(hn::Sub(max, half)), one),
+                     hn::Set(di, clip_past));
+    };
+    const Int32Vec box_x0 = first_centre(min_x, clip.x0), box_x1 = past_last_centre(max_x, clip.x1);
+    const Int32Vec box_y0 = first_centre(min_y, clip.y0), box_y1 = past_last_centre(max_y, clip.y1);
     const Int32Mask has_box = hn::And(hn::Lt(box_x0, box_x1), hn::Lt(box_y0, box_y1));
     const Int32Vec box_w = hn::Min(hn::Max(hn::Sub(box_x1, box_x0), zero), hn::Set(di, 64));
     const Int32Vec box_h = hn::Min(hn::Max(hn::Sub(box_y1, box_y0), zero), hn::Set(di, 64));
