@@ -181,9 +181,10 @@ namespace {
 constexpr std::size_t kSeparateTrianglesAtATime = 1024;
 
 // An indexed draw's primitives are offered to the lanes (tiny_triangles.hpp) again this many
-// primitives after a batch of them left most to the scalar path: meshes of larger triangles
-// (the bunny, the 1M sphere) would pay for the lanes and then for prepare_triangle, while the
-// lanes' gathers cost more cycles than the instructions show.
+// primitives after a batch of them left most to the scalar path (clipped, long or two-sided
+// back-facing triangles): those would pay for the lanes and then for prepare_triangle, and
+// the lanes' gathers cost more cycles than their instructions show (measured when the lanes
+// still left every larger triangle to prepare_triangle: the 1M sphere 9% slower without it).
 constexpr std::size_t kSkipLanesAfterScalarBatch = 8 * kTinyBatch;
 
 // draw_primitives_tiled, or with `separate` draw_separate_triangles_tiled (`primitives` then
@@ -240,8 +241,8 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       TinyFragments tiny;
       TinyBatch lanes;
       TinyCorners corners;
-      // The primitives of `corners` through the lanes, with their counts.
       std::uint32_t lanes_first_record = 0;  // the batch's first record
+      // The primitives of `corners` through the lanes, with their counts.
       const auto settle_in_lanes = [&](const std::span<const VertexCodes> of, std::size_t n) {
         prepare_tiny_triangles(counting, of.data(), corners, n, lanes,
                                chunk_records->data() + prepared);
@@ -258,7 +259,8 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         chunk_fragments->push_back(f);
         bins.add(chunk, tiles_of_bounds(grid, {f.x, f.y, f.x + 1, f.y + 1}), kFragmentBit | entry);
       };
-      // Bins the fragments of primitive j of the lanes' batch; false: it is the scalar path's.
+      // Bins the record or fragments of primitive j of the lanes' batch; false: it is the
+      // scalar path's.
       const auto bin_settled = [&](std::size_t j) {
         if (lanes.outcome[j] == TinyOutcome::Prepared) {
           const std::uint32_t record = lanes_first_record + lanes.record_slot[j];
@@ -321,7 +323,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         }
         continue;
       }
-      std::size_t lanes_resume = begin;  // skip_lanes_after
+      std::size_t lanes_resume = begin;  // kSkipLanesAfterScalarBatch
       for (std::size_t i0 = begin; i0 < end; i0 += kTinyBatch) {
         const std::size_t n = std::min(kTinyBatch, end - i0);
         const bool in_lanes = tiny_lanes && i0 >= lanes_resume;

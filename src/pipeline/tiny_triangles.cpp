@@ -188,7 +188,8 @@ HWY_INLINE void candidate_offset(int s, Int32Vec w, Int32Vec& column, Int32Vec& 
 }
 
 // The PreparedTriangle records of the `prepared` lanes (prepare_triangle's span_shading_of,
-// span_geometry_of and edges; the fields a flat or Gouraud triangle's shading reads) into
+// span_geometry_of and edges; the fields a flat, Gouraud or front-side Phong triangle's
+// shading reads) into
 // records[count++], the slot of each into slots[lane]: the lanes' values through arrays, a
 // record a lane. c = -(a x + b y) of each edge in 64 bits from the snapped corners.
 HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int32Vec y[3],
@@ -196,9 +197,8 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
                               const Int32Vec bias[3], Int32Vec box_x0, Int32Vec box_x1,
                               Int32Vec box_y0, Int32Vec box_y1, const FloatVec base[3],
                               const FloatVec step_x[3], const FloatVec step_y[3], const Corner v[3],
-                              const FloatVec colors[3][4], PixelVec flat, SpanShading shading,
-                              PreparedTriangle* records, std::uint32_t& count,
-                              std::uint8_t* slots) {
+                              PixelVec flat, SpanShading shading, PreparedTriangle* records,
+                              std::uint32_t& count, std::uint8_t* slots) {
   const FloatTag df;
   const Int32Tag di;
   const PixelTag du;
@@ -225,7 +225,7 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
   hn::Store(hn::Sub(v[1].z, v[0].z), df, floats[13]);
   hn::Store(hn::Sub(v[2].z, v[0].z), df, floats[14]);
   for (int k = 0; k < 3; ++k) {  // read for the shading that uses them (the rest zeros)
-    for (int ch = 0; ch < 4; ++ch) hn::Store(colors[k][ch], df, floats[15 + 4 * k + ch]);
+    for (int ch = 0; ch < 4; ++ch) hn::Store(v[k].color[ch], df, floats[15 + 4 * k + ch]);
     for (int e = 0; e < 3; ++e) {  // SpanTriangle::vertex_values' Phong layout
       hn::Store(v[k].eye[e], df, floats[27 + 3 * k + e]);
       hn::Store(v[k].eye[3 + e], df, floats[27 + SpanTriangle::kEyeNormals + 3 * k + e]);
@@ -315,8 +315,8 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     const Int32Mask corner_provokes =
         hn::Or(hn::Or(hn::Eq(provoking, index[0]), hn::Eq(provoking, index[1])),
                hn::Eq(provoking, index[2]));
-    // Each lane's outcome and covered candidates; what is not Scalar is Fragments where a
-    // candidate is covered, else Finished.
+    // Each lane's outcome and covered candidates: Scalar, else Prepared where it has a record,
+    // else Fragments where a candidate is covered, else Finished.
     const auto settle = [&](Int32Mask scalar, Int32Vec covered_bits, Int32Mask prepared) {
       const auto as_lanes = [&](TinyOutcome o) { return hn::Set(di, static_cast<int>(o)); };
       const Int32Vec outcome =
@@ -431,8 +431,8 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     const Int32Mask set_up = hn::And(hn::And(faces, snapped_area), has_box);
 
     // Which triangles are the scalar path's: facing ones needing the back colours (which a
-    // window vertex does not hold) or a flat colour from the varyings, too wide for the lanes'
-    // integers, or set up with more candidates than a tiny triangle has.
+    // window vertex does not hold) or a flat colour from the varyings, or too wide for the
+    // lanes' integers.
     const Int32Mask back_needed = back_colors ? hn::Not(front) : none;
     const Int32Mask color_elsewhere =
         shading == SpanShading::Flat ? hn::Not(corner_provokes) : none;
@@ -473,7 +473,8 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
       }
     }
 
-    // The weight planes at the box's first pixel, over twice the area in double.
+    // The tiny ones' candidates tested (for_each_covered_pixel's order), then the weight
+    // planes at the box's first pixel, over twice the area in double.
     Int32Vec column[kMaxPreparedFragments], row[kMaxPreparedFragments];
     Int32Mask covered[kMaxPreparedFragments];
     Int32Vec edge_at_first[3];
@@ -562,8 +563,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
 
     if (!hn::AllFalse(di, prepared)) {
       write_records(prepared, x, y, edge_a, edge_b, bias, box_x0, box_x1, box_y0, box_y1, base,
-                    step_x, step_y, v, colors, flat, shading, records, out.records,
-                    out.record_slot + t0);
+                    step_x, step_y, v, flat, shading, records, out.records, out.record_slot + t0);
     }
     settle(scalar, covered_bits, prepared);
   }
