@@ -2,6 +2,8 @@
 // vertex of each primitive from GL 2.1 table 2.12 (gl-rules "Flat shading").
 #include "assembly/assembly.hpp"
 
+#include <algorithm>
+
 namespace softgl::assembly {
 
 namespace {
@@ -10,17 +12,26 @@ namespace {
 struct Emitter {
   std::span<const std::uint32_t> indices;
   Primitive* out;
+  std::uint32_t largest = 0;  // the largest vertex id emitted
 
   std::uint32_t id(std::size_t element) const {
     return indices.empty() ? static_cast<std::uint32_t>(element) : indices[element];
   }
-  void point(std::size_t a) { *out++ = {{id(a), 0, 0}, id(a), 1}; }
+  void point(std::size_t a) {
+    const std::uint32_t v = id(a);
+    largest = std::max(largest, v);
+    *out++ = {{v, 0, 0}, v, 1};
+  }
   void line(std::size_t a, std::size_t b, std::size_t provoking) {
-    *out++ = {{id(a), id(b), 0}, id(provoking), 2};
+    const Primitive p{{id(a), id(b), 0}, id(provoking), 2};
+    largest = std::max({largest, p.v[0], p.v[1], p.provoking});
+    *out++ = p;
   }
   void triangle(std::size_t a, std::size_t b, std::size_t c, std::size_t provoking,
                 std::uint8_t boundary_edges = 0b111) {
-    *out++ = {{id(a), id(b), id(c)}, id(provoking), 3, boundary_edges};
+    const Primitive p{{id(a), id(b), id(c)}, id(provoking), 3, boundary_edges};
+    largest = std::max({largest, p.v[0], p.v[1], p.v[2], p.provoking});
+    *out++ = p;
   }
 };
 
@@ -50,9 +61,26 @@ std::size_t primitive_count(PrimitiveType type, std::size_t n) {
   return 0;
 }
 
-void assemble_primitive_range(PrimitiveType type, std::size_t n,
-                              std::span<const std::uint32_t> indices, std::size_t first,
-                              std::size_t last, Primitive* out, QuadSplit quad_split) {
+std::size_t elements_used(PrimitiveType type, std::size_t n) {
+  const std::size_t primitives = primitive_count(type, n);
+  if (primitives == 0) return 0;
+  switch (type) {
+    case PrimitiveType::Lines:
+      return 2 * primitives;
+    case PrimitiveType::Triangles:
+      return 3 * primitives;
+    case PrimitiveType::Quads:  // four elements, two primitives a quad
+      return 2 * primitives;
+    case PrimitiveType::QuadStrip:  // q quads: 2q primitives of 2q + 2 elements
+      return primitives + 2;
+    default:  // points, line strips and loops, triangle strips and fans, polygons
+      return n;
+  }
+}
+
+std::uint32_t assemble_primitive_range(PrimitiveType type, std::size_t n,
+                                       std::span<const std::uint32_t> indices, std::size_t first,
+                                       std::size_t last, Primitive* out, QuadSplit quad_split) {
   Emitter emit{indices, out};
   switch (type) {
     case PrimitiveType::Points:
@@ -133,6 +161,7 @@ void assemble_primitive_range(PrimitiveType type, std::size_t n,
       }
       break;
   }
+  return emit.largest;
 }
 
 void assemble_primitives(PrimitiveType type, std::size_t n, std::span<const std::uint32_t> indices,

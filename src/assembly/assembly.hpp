@@ -42,12 +42,17 @@ void assemble_primitives(PrimitiveType type, std::size_t element_count,
 // How many primitives assemble_primitives makes of `element_count` elements.
 std::size_t primitive_count(PrimitiveType type, std::size_t element_count);
 
+// How many of the first elements those primitives use: the rest, an incomplete trailing
+// primitive, is dropped.
+std::size_t elements_used(PrimitiveType type, std::size_t element_count);
+
 // Primitives [first, last) of what assemble_primitives makes (last <= primitive_count), into
 // out[0, last - first): each primitive follows from its number alone, so that threads can
-// assemble parts of one draw.
-void assemble_primitive_range(PrimitiveType type, std::size_t element_count,
-                              std::span<const std::uint32_t> indices, std::size_t first,
-                              std::size_t last, Primitive* out,
-                              QuadSplit quad_split = QuadSplit::AlongV0V2);
+// assemble parts of one draw. Returns the largest vertex id of those primitives (0 for none):
+// the draw checks its indices against its vertices with it, in the pass that reads them.
+std::uint32_t assemble_primitive_range(PrimitiveType type, std::size_t element_count,
+                                       std::span<const std::uint32_t> indices, std::size_t first,
+                                       std::size_t last, Primitive* out,
+                                       QuadSplit quad_split = QuadSplit::AlongV0V2);
 
 }  // namespace softgl::assembly

@@ -22,23 +22,25 @@ namespace {
 // Indices, vertices and primitives per chunk of the serial-looking passes that threads share.
 constexpr std::size_t kIndexChunk = 65536;
 
-// The largest of `indices`, in parallel chunks: a mesh's millions of indices are checked
-// once per draw, without a branch per index.
-std::uint32_t largest_index(std::span<const std::uint32_t> indices, int threads) {
-  std::atomic<std::uint32_t> largest{0};
-  pipeline::parallel_for_range(
-      indices.size(), kIndexChunk, threads, [&](std::size_t b, std::size_t e) {
-        std::uint32_t chunk_largest = 0;
-        for (std::size_t i = b; i < e; ++i) chunk_largest = std::max(chunk_largest, indices[i]);
-        std::uint32_t seen = largest.load(std::memory_order_relaxed);
-        while (chunk_largest > seen &&
-               !largest.compare_exchange_weak(seen, chunk_largest, std::memory_order_relaxed)) {
-        }
-      });
-  return largest.load(std::memory_order_relaxed);
+// Throws for the first of indices[from, to) that names no vertex of the `available` ones.
+void check_indices(std::span<const std::uint32_t> indices, std::size_t from, std::size_t to,
+                   std::size_t available) {
+  for (std::size_t i = from; i < to; ++i) {
+    if (indices[i] >= available) {
+      throw Error("draw: index " + std::to_string(indices[i]) + " is out of range (" +
+                  std::to_string(available) + " positions)");
+    }
+  }
 }
 
-void validate(const DrawCall& call, const Framebuffer& target, int threads) {
+// The largest of two vertex ids, kept by threads that assemble parts of one draw.
+void keep_largest(std::atomic<std::uint32_t>& largest, std::uint32_t id) {
+  std::uint32_t seen = largest.load(std::memory_order_relaxed);
+  while (id > seen && !largest.compare_exchange_weak(seen, id, std::memory_order_relaxed)) {
+  }
+}
+
+void validate(const DrawCall& call, const Framebuffer& target) {
   const Viewport& vp = call.state->viewport;
   if (vp.width <= 0 || vp.height <= 0 || vp.width > Framebuffer::kMaxDimension ||
       vp.height > Framebuffer::kMaxDimension || std::abs(vp.x) > raster::kMaxViewportOrigin ||
@@ -53,15 +55,11 @@ void validate(const DrawCall& call, const Framebuffer& target, int threads) {
     throw Error("draw: " + std::to_string(s.vertex_count) + " vertices requested but only " +
                 std::to_string(available) + " positions given");
   }
-  // The largest index first, the offender only if there is one.
-  if (!s.indices.empty() && largest_index(s.indices, threads) >= available) {
-    for (const std::uint32_t index : s.indices) {
-      if (index >= available) {
-        throw Error("draw: index " + std::to_string(index) + " is out of range (" +
-                    std::to_string(available) + " positions)");
-      }
-    }
-  }
+  // The indices the primitives use are checked by primitive assembly, which reads them anyway
+  // (no pass of its own over a mesh's millions of indices, nothing read through one before);
+  // here those of an incomplete trailing primitive, which no stage reads.
+  check_indices(s.indices, assembly::elements_used(call.primitive, s.indices.size()),
+                s.indices.size(), available);
   for (const AttributeArray* a : {&s.normals, &s.colors, &s.texcoords}) {
     if (!a->empty() && a->count < (s.indices.empty() ? s.vertex_count : available)) {
       throw Error("draw: an attribute array is shorter than the position array");
@@ -114,12 +112,14 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   const DrawState& state = *call.state;
   const bool tiles = execution.tiles && state.raster != RasterMethod::Scanline;
   const int threads = tiles ? std::clamp(execution.threads, 1, 256) : 1;
-  validate(call, target, threads);
+  validate(call, target);
   const VertexStream& stream = call.vertices;
   DrawStats stats;
 
   const std::size_t vertex_total =
       stream.indices.empty() ? stream.vertex_count : stream.positions.count;
+  // What an index must stay below (validate's `available`).
+  const std::size_t index_limit = stream.positions.empty() ? 0 : stream.positions.count;
   // The per-draw buffers are kept by the thread between draws (cleared, capacity kept): a
   // program drawing the same mesh every frame allocates, and faults in, nothing once warm.
   // Plain references to them, because a lambda run on a worker thread that named the
@@ -248,6 +248,7 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   stats.vertices_processed = vertex_total;
   ctx.window_vertices = window_vertices;
   if (!on_target) {
+    check_indices(stream.indices, 0, stream.indices.size(), index_limit);  // as assembly would
     if (stats_out) *stats_out = stats;
     return;  // nothing of the viewport is on the target
   }
@@ -260,11 +261,17 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   // Resized, not cleared: the kept list of a mesh drawn again is written over, in parallel
   // parts (each primitive follows from its number).
   primitives.resize(primitive_total);
+  std::atomic<std::uint32_t> largest_id{0};
   pipeline::parallel_for_range(
       primitives.size(), kIndexChunk, threads, [&](std::size_t first, std::size_t last) {
-        assembly::assemble_primitive_range(call.primitive, elements, stream.indices, first, last,
-                                           primitives.data() + first, quad_split);
+        keep_largest(largest_id, assembly::assemble_primitive_range(
+                                     call.primitive, elements, stream.indices, first, last,
+                                     primitives.data() + first, quad_split));
       });
+  // An index beyond the vertices: nothing has read through it, nothing is drawn.
+  if (!stream.indices.empty() && primitive_total > 0 && largest_id.load() >= index_limit) {
+    check_indices(stream.indices, 0, stream.indices.size(), index_limit);
+  }
   stats.primitives_assembled = primitives.size();
   // The primitives binned to tiles (tiled_draw.hpp), on one thread too: each triangle set up
   // once while binning, each tile's pixels in the cache while its primitives draw, the

@@ -2,6 +2,9 @@
 // and the provoking vertex, masks and errors.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "draw_helpers.hpp"
@@ -361,6 +364,73 @@ TEST(Pipeline, MalformedCallsThrow) {
   EXPECT_THROW(draw(no_state, fb), Error);
   s.viewport = {0, 0, 0, 8};
   EXPECT_THROW(draw_vertices(fb, s, PrimitiveType::Triangles, v), Error);
+}
+
+// Primitive assembly checks the indices its primitives use (no pass of their own); the draw
+// checks those of an incomplete trailing primitive. Either way an index beyond the positions
+// throws, naming it, before any pixel is written, for every primitive type,
+// the serial loop and the tiles on any thread count, and a viewport off the target.
+TEST(Pipeline, IndicesBeyondThePositionsThrowBeforeAnyPixelIsWritten) {
+  Vertices v;
+  v.positions = {{-1, -1, 0, 1}, {1, -1, 0, 1}, {1, 1, 0, 1}, {-1, 1, 0, 1}};
+  struct Case {
+    PrimitiveType type;
+    std::vector<std::uint32_t> indices;
+    std::uint32_t bad = 9;  // the bad index, 0 for none
+  };
+  const std::vector<Case> cases = {
+      {PrimitiveType::Triangles, {0, 1, 2, 0, 9, 3}},
+      {PrimitiveType::Triangles, {0, 1, 2, 0, 2, 3, 1, 9}},  // the trailing incomplete one
+      {PrimitiveType::Triangles, {9, 1}},                    // no primitive at all
+      {PrimitiveType::TriangleStrip, {0, 1, 3, 2, 9}},
+      {PrimitiveType::TriangleFan, {0, 1, 2, 9}},
+      {PrimitiveType::Quads, {0, 1, 2, 9}},  // the quad's provoking vertex, in both halves
+      {PrimitiveType::Quads, {0, 1, 2, 3, 9, 1}},
+      {PrimitiveType::QuadStrip, {0, 1, 3, 2, 9}},
+      {PrimitiveType::Polygon, {9, 1, 2, 3}},  // the fan's centre and provoking vertex
+      {PrimitiveType::Lines, {0, 2, 9, 1}},
+      {PrimitiveType::Lines, {0, 2, 1}, 0},      // the trailing one is in range
+      {PrimitiveType::Triangles, {0, 1, 4}, 4},  // the first beyond
+      {PrimitiveType::Triangles, {3, 1, 2}, 0},  // the last there is
+      {PrimitiveType::LineLoop, {0, 1, 9}},
+      {PrimitiveType::Points, {0, 1, 2, 3, 9}},
+  };
+  const std::uint32_t background = pack_rgba8({0.25f, 0.5f, 0.75f, 1.0f});
+  for (const Case& c : cases) {
+    for (const bool off_target : {false, true}) {
+      for (const DrawExecution execution :
+           {DrawExecution{1, false}, DrawExecution{1, true}, DrawExecution{3, true}}) {
+        Framebuffer fb(16, 16);
+        fb.clear_color({0.25f, 0.5f, 0.75f, 1.0f});
+        fb.clear_depth(1.0f);
+        DrawState s = ndc_state(fb);
+        s.point_size = 4.0f;
+        if (off_target) s.viewport = {32, 32, 16, 16};
+        DrawCall call;
+        call.primitive = c.type;
+        call.state = &s;
+        call.vertices.positions = {&v.positions[0].x, 4, sizeof(glm::vec4), v.positions.size()};
+        call.vertices.indices = c.indices;
+        const std::string what = "type " + std::to_string(static_cast<int>(c.type)) +
+                                 ", off target " + std::to_string(off_target) + ", threads " +
+                                 std::to_string(execution.threads) + ", tiles " +
+                                 std::to_string(execution.tiles);
+        if (c.bad == 0) {
+          EXPECT_NO_THROW(draw(call, fb, nullptr, execution)) << what;
+          continue;
+        }
+        try {
+          draw(call, fb, nullptr, execution);
+          ADD_FAILURE() << "no error: " << what;
+        } catch (const Error& e) {
+          EXPECT_EQ(std::string(e.what()),
+                    "draw: index " + std::to_string(c.bad) + " is out of range (4 positions)")
+              << what;
+        }
+        EXPECT_EQ(test::count_pixels_not(fb, background), 0u) << what;
+      }
+    }
+  }
 }
 
 TEST(Pipeline, LinesAndPointsThroughThePipeline) {
