@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "gl/convert.hpp"
 
@@ -185,14 +186,25 @@ bool direct_arrays(const Context& c, const Elements& elements, std::vector<std::
   if (in_order) {
     indices.clear();
     s.vertex_count = range;
-  } else {
-    indices.resize(elements.size());  // not cleared first: no zero-fill of a same-sized list
-    const std::size_t first = *lo;
-    for (std::size_t i = 0; i < elements.size(); ++i) {
-      indices[i] = static_cast<std::uint32_t>(elements[i] - first);
-    }
-    s.indices = indices;
+    return true;
   }
+  if constexpr (std::is_same_v<Elements, TypedIndices<std::uint32_t>>) {
+    // 32-bit indices from 0 on are the pipeline's own kind: it reads the program's (or the
+    // buffer object's) indices themselves, no copy (12 MB a frame for a 1M-triangle mesh).
+    if (*lo == 0 &&
+        reinterpret_cast<std::uintptr_t>(elements.bytes) % alignof(std::uint32_t) == 0) {
+      indices.clear();
+      s.indices = std::span<const std::uint32_t>(
+          reinterpret_cast<const std::uint32_t*>(elements.bytes), elements.size());
+      return true;
+    }
+  }
+  indices.resize(elements.size());  // not cleared first: no zero-fill of a same-sized list
+  const std::size_t first = *lo;
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    indices[i] = static_cast<std::uint32_t>(elements[i] - first);
+  }
+  s.indices = indices;
   return true;
 }
 

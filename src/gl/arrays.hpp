@@ -45,10 +45,7 @@ struct DirectArrays {
 // most about twice their count): then `out` views the arrays, and `indices` (reused scratch)
 // holds the elements relative to the smallest unless they are in order. False: gather them.
 // `range`, where the caller knows them: the smallest and largest element (else found here).
-struct ElementRange {
-  std::size_t smallest = 0, largest = 0;
-  bool consecutive = false;  // known to be smallest, smallest + 1, ... in order
-};
+// (ElementRange: gl/context.hpp, where buffer objects keep one.)
 // The program's own element indices of type Index (glDrawElements' GL_UNSIGNED_BYTE, _SHORT,
 // _INT), read as the unsigned integers they are whatever their alignment: a mesh's millions
 // of indices go to direct_arrays without a widened copy.

@@ -53,11 +53,29 @@ struct ClientArray {
 };
 
 // A GL 1.5 buffer object (section 2.9).
+// The smallest and largest of a draw's elements (glDrawElements' indices).
+struct ElementRange {
+  std::size_t smallest = 0, largest = 0;
+  bool consecutive = false;  // known to be smallest, smallest + 1, ... in order
+};
+
 struct BufferObject {
   std::vector<std::byte> data;
   GLenum usage = GL_STATIC_DRAW;
   bool mapped = false;
   GLenum access = GL_READ_WRITE;
+
+  // The range of the indices last drawn from it as an element array (glDrawElements' offset,
+  // count and type), kept until its data may change (forget_index_range: glBufferData,
+  // glBufferSubData, glMapBuffer, glUnmapBuffer): a mesh drawn every frame from one element
+  // buffer has its millions of indices scanned once, not every frame. (Mesa's vbo module
+  // keeps such a cache of index bounds too.)
+  struct IndexScan {
+    std::size_t offset = 0, count = 0, index_size = 0;  // index_size 0: nothing kept
+    ElementRange range;
+  };
+  IndexScan index_scan;
+  void forget_index_range() { index_scan = {}; }
 };
 
 // A display list: recorded commands, each replaying one GL call on a context (section 5.4).

@@ -69,6 +69,7 @@ const Program kPrograms[] = {
     {"lighting", 0.997, 40.0},
     {"matrices", 0.997, 35.0},
     {"arrays_vbo", 0.997, 35.0},
+    {"element_buffer_updates", 0.997, 35.0},
     {"display_lists", 0.997, 35.0},
     {"errors", 0.999, 45.0},
     {"read_pixels", 0.997, 35.0},

@@ -194,9 +194,11 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
     // Section 2.9.2: with an element array buffer bound, `indices` is an offset into it.
     const void* base = indices;
     std::size_t available = SIZE_MAX;
+    BufferObject* element_buffer = nullptr;
+    const std::size_t offset = reinterpret_cast<std::uintptr_t>(indices);
     if (c->element_array_buffer != 0) {
-      const BufferObject& b = c->buffers[c->element_array_buffer];
-      const std::size_t offset = reinterpret_cast<std::uintptr_t>(indices);
+      BufferObject& b = c->buffers[c->element_array_buffer];
+      element_buffer = &b;
       available = offset <= b.data.size() ? b.data.size() - offset : 0;
       base = b.data.data() + std::min(offset, b.data.size());
     }
@@ -210,8 +212,19 @@ void draw_elements(GLenum error, GLenum mode, GLsizei count, GLenum type, const 
                                         static_cast<std::size_t>(count)};
         // Their range, and whether they are consecutive (a draw of the mesh's vertices in
         // order, which direct_arrays then need not check), in one vectorised pass.
+        // A buffer object's indices are scanned once until their data changes
+        // (BufferObject::index_scan); the program's own memory every draw.
         if (typed.size() == 0) return draw_elements_now(*c, error, mode, typed);
-        const ElementRange range = element_range(typed);
+        if (element_buffer == nullptr) {
+          const ElementRange range = element_range(typed);
+          return draw_elements_now(*c, error, mode, typed, &range);
+        }
+        BufferObject::IndexScan& kept = element_buffer->index_scan;
+        if (kept.index_size != sizeof(Index) || kept.offset != offset ||
+            kept.count != typed.size()) {
+          kept = {offset, typed.size(), sizeof(Index), element_range(typed)};
+        }
+        const ElementRange range = kept.range;
         draw_elements_now(*c, error, mode, typed, &range);
       };
       if (type == GL_UNSIGNED_BYTE) return draw_typed(GLubyte{});

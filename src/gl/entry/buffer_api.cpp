@@ -86,6 +86,7 @@ void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const GLvoid* data,
     BufferObject* b = bound_buffer(c, target);
     if (b == nullptr) return;
     if (b->mapped) return c.error(GL_INVALID_OPERATION);
+    b->forget_index_range();
     b->data.assign(static_cast<std::size_t>(size), std::byte{0});
     if (data != nullptr && size > 0)
       std::memcpy(b->data.data(), data, static_cast<std::size_t>(size));
@@ -102,6 +103,7 @@ void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size,
         static_cast<std::size_t>(offset) + static_cast<std::size_t>(size) > b->data.size())
       return c.error(GL_INVALID_VALUE);
     if (b->mapped) return c.error(GL_INVALID_OPERATION);
+    b->forget_index_range();
     if (size > 0) std::memcpy(b->data.data() + offset, data, static_cast<std::size_t>(size));
   });
 }
@@ -128,6 +130,7 @@ void* GLAPIENTRY glMapBuffer(GLenum target, GLenum access) {
     if (b->mapped) return c.error(GL_INVALID_OPERATION), nullptr;
     b->mapped = true;
     b->access = access;
+    b->forget_index_range();  // the program may write it while mapped
     return b->data.data();
   });
 }
@@ -138,6 +141,7 @@ GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) {
     if (b == nullptr) return GL_FALSE;
     if (!b->mapped) return c.error(GL_INVALID_OPERATION), GL_FALSE;
     b->mapped = false;
+    b->forget_index_range();
     return GL_TRUE;
   });
 }
