@@ -3,6 +3,9 @@
 #include "assembly/assembly.hpp"
 
 #include <algorithm>
+#include <string>
+
+#include "softgl/error.hpp"
 
 namespace softgl::assembly {
 
@@ -169,6 +172,16 @@ void assemble_primitives(PrimitiveType type, std::size_t n, std::span<const std:
   const std::size_t first = out.size(), count = primitive_count(type, n);
   out.resize(first + count);
   assemble_primitive_range(type, n, indices, 0, count, out.data() + first, quad_split);
+}
+
+void check_indices(std::span<const std::uint32_t> indices, std::size_t from, std::size_t to,
+                   std::size_t vertex_count) {
+  for (std::size_t i = from; i < to; ++i) {
+    if (indices[i] >= vertex_count) {
+      throw Error("draw: index " + std::to_string(indices[i]) + " is out of range (" +
+                  std::to_string(vertex_count) + " positions)");
+    }
+  }
 }
 
 }  // namespace softgl::assembly

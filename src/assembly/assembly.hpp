@@ -55,4 +55,32 @@ std::uint32_t assemble_primitive_range(PrimitiveType type, std::size_t element_c
                                        std::size_t last, Primitive* out,
                                        QuadSplit quad_split = QuadSplit::AlongV0V2);
 
+// The primitives of one draw, each made from its number when asked (assemble_primitive_range),
+// never stored: the tiled draw assembles a batch of them where it bins them, and one again in
+// a tile that draws it the general way, instead of an array of them written by one pass and
+// read back by the next (20 bytes a triangle; a 1M-triangle mesh's assembly pass scaled worst
+// of the passes).
+struct PrimitiveSource {
+  PrimitiveType type = PrimitiveType::Triangles;
+  std::size_t element_count = 0;
+  std::span<const std::uint32_t> indices;  // empty: element i is vertex i
+  QuadSplit quad_split = QuadSplit::AlongV0V2;
+
+  std::size_t count() const { return primitive_count(type, element_count); }
+  // Primitives [first, last) into out[0 ..]; their largest vertex id.
+  std::uint32_t assemble(std::size_t first, std::size_t last, Primitive* out) const {
+    return assemble_primitive_range(type, element_count, indices, first, last, out, quad_split);
+  }
+  Primitive at(std::size_t i) const {
+    Primitive p;
+    assemble(i, i + 1, &p);
+    return p;
+  }
+};
+
+// Throws softgl::Error naming the first of indices[from, to) that is not below
+// `vertex_count` ("draw: index N is out of range (M positions)"), if there is one.
+void check_indices(std::span<const std::uint32_t> indices, std::size_t from, std::size_t to,
+                   std::size_t vertex_count);
+
 }  // namespace softgl::assembly

@@ -22,16 +22,7 @@ namespace {
 // Indices, vertices and primitives per chunk of the serial-looking passes that threads share.
 constexpr std::size_t kIndexChunk = 65536;
 
-// Throws for the first of indices[from, to) that names no vertex of the `available` ones.
-void check_indices(std::span<const std::uint32_t> indices, std::size_t from, std::size_t to,
-                   std::size_t available) {
-  for (std::size_t i = from; i < to; ++i) {
-    if (indices[i] >= available) {
-      throw Error("draw: index " + std::to_string(indices[i]) + " is out of range (" +
-                  std::to_string(available) + " positions)");
-    }
-  }
-}
+using assembly::check_indices;
 
 // The largest of two vertex ids, kept by threads that assemble parts of one draw.
 void keep_largest(std::atomic<std::uint32_t>& largest, std::uint32_t id) {
@@ -258,31 +249,32 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   // (assembly.hpp, QuadSplit).
   const assembly::QuadSplit quad_split =
       outside_bits.load() != 0 ? assembly::QuadSplit::AlongV1V3 : assembly::QuadSplit::AlongV0V2;
-  // Resized, not cleared: the kept list of a mesh drawn again is written over, in parallel
-  // parts (each primitive follows from its number).
-  primitives.resize(primitive_total);
-  std::atomic<std::uint32_t> largest_id{0};
-  pipeline::parallel_for_range(
-      primitives.size(), kIndexChunk, threads, [&](std::size_t first, std::size_t last) {
-        keep_largest(largest_id, assembly::assemble_primitive_range(
-                                     call.primitive, elements, stream.indices, first, last,
-                                     primitives.data() + first, quad_split));
-      });
-  // An index beyond the vertices: nothing has read through it, nothing is drawn.
-  if (!stream.indices.empty() && primitive_total > 0 && largest_id.load() >= index_limit) {
-    check_indices(stream.indices, 0, stream.indices.size(), index_limit);
-  }
-  stats.primitives_assembled = primitives.size();
+  stats.primitives_assembled = primitive_total;
   // The primitives binned to tiles (tiled_draw.hpp), on one thread too: each triangle set up
   // once while binning, each tile's pixels in the cache while its primitives draw, the
   // deferred clear written tile by tile. Measured against the serial loop on one thread
   // (frame_bench 1920x1080 Gouraud, min of 4 interleaved runs): sphere_1m 121.8 -> 83.6 ms,
   // tiny_1m 215.6 -> 205.1, layers 97.8 -> 91.7, bunny and sphere_6k equal. (Bin entries hold
-  // 30-bit primitive numbers: larger draws take the serial loop.)
+  // 30-bit primitive numbers: larger draws take the serial loop.) Its first pass assembles
+  // the primitives (and checks their indices) as it bins them: no list of them is made.
+  const assembly::PrimitiveSource source{call.primitive, elements, stream.indices, quad_split};
   if (tiled) {
-    pipeline::draw_primitives_tiled(ctx, records, codes, primitives, threads);
+    const std::size_t vertex_limit = stream.indices.empty() ? vertex_total : index_limit;
+    pipeline::draw_primitives_tiled(ctx, records, codes, source, vertex_limit, threads);
     if (stats_out) *stats_out = stats;
     return;
+  }
+  // The serial loop's list. Resized, not cleared: the kept list of a mesh drawn again is
+  // written over, in parallel parts (each primitive follows from its number).
+  primitives.resize(primitive_total);
+  std::atomic<std::uint32_t> largest_id{0};
+  pipeline::parallel_for_range(
+      primitives.size(), kIndexChunk, threads, [&](std::size_t first, std::size_t last) {
+        keep_largest(largest_id, source.assemble(first, last, primitives.data() + first));
+      });
+  // An index beyond the vertices: nothing has read through it, nothing is drawn.
+  if (!stream.indices.empty() && primitive_total > 0 && largest_id.load() >= index_limit) {
+    check_indices(stream.indices, 0, stream.indices.size(), index_limit);
   }
   target.resolve_pending_clear();  // a deferred clear (Framebuffer), before the first pixel
   for (const assembly::Primitive& p : primitives) {

@@ -187,14 +187,15 @@ constexpr std::size_t kSeparateTrianglesAtATime = 1024;
 // still left every larger triangle to prepare_triangle: the 1M sphere 9% slower without it).
 constexpr std::size_t kSkipLanesAfterScalarBatch = 8 * kTinyBatch;
 
-// draw_primitives_tiled, or with `separate` draw_separate_triangles_tiled (`primitives` then
-// unused): false when a separate triangle needs clipping, before anything is drawn.
+// draw_primitives_tiled (`source`, `vertex_limit`), or with `separate`
+// draw_separate_triangles_tiled: false when a separate triangle needs clipping, before
+// anything is drawn.
 bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
-                std::span<const VertexCodes> codes, std::span<const assembly::Primitive> primitives,
-                const SeparateTriangles* separate, int threads) {
+                std::span<const VertexCodes> codes, const assembly::PrimitiveSource* source,
+                std::size_t vertex_limit, const SeparateTriangles* separate, int threads) {
   const TileGrid grid = TileGrid::over(ctx.clip_rect);
   const std::size_t tiles = grid.count();
-  const std::size_t primitive_count = separate != nullptr ? separate->count : primitives.size();
+  const std::size_t primitive_count = separate != nullptr ? separate->count : source->count();
   const std::size_t chunks = (primitive_count + kChunkPrimitives - 1) / kChunkPrimitives;
 
   // Pass 1: the bins (TileBins) list each chunk's primitives that may touch each tile;
@@ -215,13 +216,14 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   // Sized, not filled: owner[i] is read only for a primitive entry of the bins, and pass 1
   // writes it before binning the primitive (a fill was 4 MB written on one thread for 1M
   // primitives every draw).
-  if (owner.size() < primitives.size()) owner.resize(primitives.size());
+  if (separate == nullptr && owner.size() < primitive_count) owner.resize(primitive_count);
   const bool prepare = prepares_triangles(ctx);
   // Tiny triangles settled kTinyBatch at a time in lanes (tiny_triangles.hpp), the rest one
   // at a time.
   const bool tiny_lanes = prepare && prepares_tiny_triangles(ctx);
   if (separate != nullptr && !prepare) return false;
   std::atomic<bool> needs_clipping{false};  // a separate triangle: drawn the usual way
+  std::atomic<bool> bad_index{false};       // a primitive names a vertex beyond vertex_limit
   if (prepare && records.size() < chunks) records.resize(chunks);
   if (prepare && fragments.size() < chunks) fragments.resize(chunks);
   std::vector<DrawStats> chunk_stats(chunks);
@@ -323,19 +325,32 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         }
         continue;
       }
+      // The primitives assembled kTinyBatch at a time, this batch's and the next one's (for
+      // the prefetch below), each batch's vertex ids checked before anything reads through
+      // them: an id beyond the vertices stops the draw before pass 2 (draw() throws).
+      assembly::Primitive batches[2][kTinyBatch];
+      const auto assemble_batch = [&](std::size_t i0, assembly::Primitive* out) {
+        const std::size_t last = std::min(end, i0 + kTinyBatch);
+        if (source->assemble(i0, last, out) < vertex_limit) return true;
+        bad_index.store(true);
+        return false;
+      };
+      if (!assemble_batch(begin, batches[0])) continue;
       std::size_t lanes_resume = begin;  // kSkipLanesAfterScalarBatch
-      for (std::size_t i0 = begin; i0 < end; i0 += kTinyBatch) {
+      for (std::size_t i0 = begin, b = 0; i0 < end; i0 += kTinyBatch, b ^= 1) {
         const std::size_t n = std::min(kTinyBatch, end - i0);
+        const assembly::Primitive* const batch = batches[b];
+        const assembly::Primitive* const next = batches[b ^ 1];
+        const std::size_t next_n = std::min(kTinyBatch, end - std::min(end, i0 + n));
+        if (next_n > 0 && !assemble_batch(i0 + n, batches[b ^ 1])) break;
         const bool in_lanes = tiny_lanes && i0 >= lanes_resume;
         if (in_lanes) {
-          for (std::size_t j = 0; j < n; ++j) corners.set(j, primitives[i0 + j]);
+          for (std::size_t j = 0; j < n; ++j) corners.set(j, batch[j]);
           // The next batch's window vertices, fetched while this one is settled: in a mesh's
           // order they miss the cache, and the lanes' gathers wait for them (prefetching
           // their codes too measured no better).
-          for (std::size_t i = i0 + n; i < std::min(end, i0 + 2 * n); ++i) {
-            for (const std::uint32_t v : primitives[i].v) {
-              __builtin_prefetch(&ctx.window_vertices[v]);
-            }
+          for (std::size_t j = 0; j < next_n; ++j) {
+            for (const std::uint32_t v : next[j].v) __builtin_prefetch(&ctx.window_vertices[v]);
           }
           settle_in_lanes(codes, n);
           std::size_t scalar = 0;
@@ -344,14 +359,15 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         }
         for (std::size_t i = i0; i < i0 + n; ++i) {
           if (in_lanes && bin_settled(i - i0)) continue;
-          if (chunk_records != nullptr && primitives[i].count == 3) {
+          const assembly::Primitive& primitive = batch[i - i0];
+          if (chunk_records != nullptr && primitive.count == 3) {
             PreparedTriangle& record = (*chunk_records)[prepared];
             const Preparation p =
-                prepare_triangle(counting, vertices, codes, primitives[i], record, &tiny);
+                prepare_triangle(counting, vertices, codes, primitive, record, &tiny);
             if (p == Preparation::Finished) continue;
             if (bin_prepared(p, record)) continue;
           }
-          const TileRange r = tiles_of(ctx, grid, codes, primitives[i]);
+          const TileRange r = tiles_of(ctx, grid, codes, primitive);
           if (r.skipped) continue;
           if (r.rejected) {
             ++chunk_stats[chunk].primitives_trivially_rejected;  // as the serial loop counts it
@@ -365,6 +381,9 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   });
 
   if (needs_clipping.load()) return false;  // nothing drawn, nothing counted
+  if (bad_index.load()) {                   // nothing drawn: the error names the first bad index
+    assembly::check_indices(source->indices, 0, source->indices.size(), vertex_limit);
+  }
 
   // Pass 2: the tiles, each with a context of its own (counters, scratch) writing only its
   // pixels; per-primitive counts go to the owner tile's counters, the rest are dropped.
@@ -438,7 +457,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           }
           flush_phong_queue(t);  // the general path may write colours directly
           t.primitive_stats = owner[entry] == tile ? &tile_stats[tile] : &not_counted;
-          dispatch(t, vertices, codes, primitives[entry]);
+          dispatch(t, vertices, codes, source->at(entry));
         }
       }
       flush_phong_queue(t);
@@ -457,13 +476,14 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
 
 void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
                            std::span<const VertexCodes> codes,
-                           std::span<const assembly::Primitive> primitives, int threads) {
-  draw_tiled(ctx, vertices, codes, primitives, nullptr, threads);
+                           const assembly::PrimitiveSource& primitives, std::size_t vertex_limit,
+                           int threads) {
+  draw_tiled(ctx, vertices, codes, &primitives, vertex_limit, nullptr, threads);
 }
 
 bool draw_separate_triangles_tiled(DrawContext& ctx, const SeparateTriangles& triangles,
                                    int threads) {
-  return draw_tiled(ctx, {}, {}, {}, &triangles, threads);
+  return draw_tiled(ctx, {}, {}, nullptr, 0, &triangles, threads);
 }
 
 }  // namespace softgl::pipeline

@@ -18,10 +18,13 @@ inline constexpr std::size_t kMaxTiledPrimitives = std::size_t{1} << 30;
 // Draws `primitives` as the serial loop does, on up to `threads` threads, with the same pixels
 // and the same counts in ctx.stats whatever the thread count: every pixel belongs to one tile,
 // and a tile applies the primitives that touch it in their order. Each primitive's
-// per-primitive counts are made by the first tile it is binned to.
+// per-primitive counts are made by the first tile it is binned to. The primitives are
+// assembled as pass 1 bins them; one naming a vertex id not below `vertex_limit` throws
+// softgl::Error (assembly::check_indices) before anything is drawn.
 void draw_primitives_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
                            std::span<const VertexCodes> codes,
-                           std::span<const assembly::Primitive> primitives, int threads);
+                           const assembly::PrimitiveSource& primitives, std::size_t vertex_limit,
+                           int threads);
 
 // Separate triangles (GL_TRIANGLES without indices: triangle i is vertices 3i, 3i + 1 and
 // 3i + 2, provoked by the last) whose vertices pass 1 makes itself, a thousand triangles at a time
