@@ -234,9 +234,6 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       DrawContext counting(ctx.state, ctx.target, chunk_stats[chunk]);
       static_cast<DrawConstants&>(counting) = ctx;
       std::vector<PreparedTriangle>* chunk_records = prepare ? &records[chunk] : nullptr;
-      if (chunk_records != nullptr && chunk_records->size() < end - begin) {
-        chunk_records->resize(end - begin);  // once: kept, and overwritten, by later draws
-      }
       std::vector<PreparedFragment>* chunk_fragments = prepare ? &fragments[chunk] : nullptr;
       if (chunk_fragments != nullptr) chunk_fragments->clear();  // its capacity kept
       std::uint32_t prepared = 0;
@@ -244,8 +241,19 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       TinyBatch lanes;
       TinyCorners corners;
       std::uint32_t lanes_first_record = 0;  // the batch's first record
+      // Room for `more` records after the prepared ones. The chunk's records grow to what its
+      // draws prepare and are kept, overwritten, by later draws: room for every primitive of
+      // the chunk was 224 bytes a primitive (195 MB for the dragon, which prepares 16k
+      // records a frame), first touched in the first frame.
+      const auto make_room = [&](std::size_t more) {
+        const std::size_t needed = prepared + more;
+        if (chunk_records->size() < needed) {
+          chunk_records->resize(std::max(needed, 2 * chunk_records->size()));
+        }
+      };
       // The primitives of `corners` through the lanes, with their counts.
       const auto settle_in_lanes = [&](const std::span<const VertexCodes> of, std::size_t n) {
+        make_room(n);
         prepare_tiny_triangles(counting, of.data(), corners, n, lanes,
                                chunk_records->data() + prepared);
         lanes_first_record = prepared;
@@ -313,6 +321,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
             for (std::size_t j = 0; j < n; ++j) {
               if (tiny_lanes && bin_settled(j)) continue;
               const assembly::Primitive triangle = triangle_at(j);
+              make_room(1);
               PreparedTriangle& record = (*chunk_records)[prepared];
               const Preparation p = prepare_triangle(counting, {}, batch, triangle, record, &tiny);
               if (!bin_prepared(p, record)) {
@@ -361,6 +370,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           if (in_lanes && bin_settled(i - i0)) continue;
           const assembly::Primitive& primitive = batch[i - i0];
           if (chunk_records != nullptr && primitive.count == 3) {
+            make_room(1);
             PreparedTriangle& record = (*chunk_records)[prepared];
             const Preparation p =
                 prepare_triangle(counting, vertices, codes, primitive, record, &tiny);
