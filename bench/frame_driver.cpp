@@ -118,11 +118,14 @@ int main(int argc, char** argv) {
   const std::string softgl_env = "SOFTGL_THREADS=" + std::to_string(threads);
 
   // Medians of the rounds' medians, and the fastest frame of all rounds (the frame the
-  // machine's other load disturbed least), each with its ratio.
+  // machine's other load disturbed least), each with its ratio; and the median of the rounds'
+  // own ratios: the two runs of a round follow each other, so a change in the machine's
+  // other load that lasts longer than a round moves both of them, not their ratio.
   std::printf(
       "| scene | shading | llvmpipe ms | softgl ms | softgl speed-up | llvmpipe fastest | "
-      "softgl fastest | speed-up (fastest) | pixels within 2/255 |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+      "softgl fastest | speed-up (fastest) | speed-up (median of rounds) | "
+      "pixels within 2/255 |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   int failures = 0;
   for (const Scene& scene : kScenes) {
     if (!scenes.empty() && std::find(scenes.begin(), scenes.end(), scene.name) == scenes.end())
@@ -136,7 +139,7 @@ int main(int argc, char** argv) {
       continue;
     }
     for (const std::string& mode : modes) {
-      std::vector<double> mesa_ms, softgl_ms;
+      std::vector<double> mesa_ms, softgl_ms, round_ratios;
       double mesa_fastest = INFINITY, softgl_fastest = INFINITY;
       const fs::path mesa_pic = out / (scene.name + "." + mode + ".mesa.img");
       const fs::path soft_pic = out / (scene.name + "." + mode + ".softgl.img");
@@ -147,6 +150,7 @@ int main(int argc, char** argv) {
                                     height, frames, soft_pic);
         mesa_ms.push_back(mesa.median);
         softgl_ms.push_back(soft.median);
+        round_ratios.push_back(mesa.median / soft.median);
         mesa_fastest = std::fmin(mesa_fastest, mesa.fastest);  // fmin: NaN only if all are
         softgl_fastest = std::fmin(softgl_fastest, soft.fastest);
       }
@@ -160,9 +164,9 @@ int main(int argc, char** argv) {
           std::any_of(mesa_ms.begin(), mesa_ms.end(), [](double v) { return std::isnan(v); }) ||
           std::any_of(softgl_ms.begin(), softgl_ms.end(), [](double v) { return std::isnan(v); });
       if (failed) ++failures;
-      std::printf("| %s | %s | %.2f | %.2f | %.2fx | %.2f | %.2f | %.2fx | %.2f%% |\n",
+      std::printf("| %s | %s | %.2f | %.2f | %.2fx | %.2f | %.2f | %.2fx | %.2fx | %.2f%% |\n",
                   scene.name.c_str(), mode.c_str(), m, s, m / s, mesa_fastest, softgl_fastest,
-                  mesa_fastest / softgl_fastest, 100.0 * within);
+                  mesa_fastest / softgl_fastest, median(round_ratios), 100.0 * within);
       std::fflush(stdout);
     }
   }
