@@ -330,20 +330,25 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
   }
 }
 
-// Stamps of small triangles: 4 columns by lanes / 4 rows, lane i at (x + i % 4, y + i / 4),
-// read and written as one 4-pixel (128-bit) piece of each row (load_stamp, store_stamp).
-// Every lane is written back (the uncovered and hidden ones with the values just read), so a
-// stamp must lie in the caller's tile (ShadeSmallTriangle checks).
+// Stamps of small triangles: kWidth columns (4 or 8) by lanes / kWidth rows, lane i at
+// (x + i % kWidth, y + i / kWidth), read and written as one kWidth-pixel piece of each row
+// (load_stamp, store_stamp). Every lane is written back (the uncovered and hidden ones with
+// the values just read), so a stamp must lie in the caller's tile (ShadeSmallTriangle
+// checks). A pixel's values do not depend on the stamp's shape: each lane computes its own
+// from its column and row.
 struct StampConstants {
-  hn::Vec<Int32Tag> column, row;  // i % 4, i / 4
+  hn::Vec<Int32Tag> column, row;  // i % kWidth, i / kWidth
 };
 
+template <int kWidth>
 HWY_INLINE StampConstants stamp_constants() {
+  static_assert(kWidth == 4 || kWidth == 8);
   const Int32Tag di;
   StampConstants s;
   const hn::Vec<Int32Tag> lane = hn::Iota(di, 0);
-  s.column = hn::And(lane, hn::Set(di, 3));
-  s.row = hn::ShiftRight<2>(lane);
+  s.column = hn::And(lane, hn::Set(di, kWidth - 1));
+  constexpr int kColumnBits = kWidth == 4 ? 2 : 3;
+  s.row = hn::ShiftRight<kColumnBits>(lane);
   return s;
 }
 
@@ -351,39 +356,39 @@ HWY_INLINE StampConstants stamp_constants() {
 // rows. Row pieces, not gathers and scatters: on AVX2 (AMD EPYC) gathers are slow and
 // scatters are emulated lane by lane; bunny Phong, 2 threads, 1920x1080, medians of 5
 // interleaved runs: 23.9 ms with gathers/scatters, 19.2 ms with row pieces.
-template <class D, class T>
+template <int kWidth, class D, class T>
 HWY_INLINE hn::Vec<D> load_stamp(D d, const T* p, std::size_t row_length) {
 #if HWY_TARGET == HWY_SCALAR  // no halves; stamps are never taken with one lane
   return hn::LoadU(d, p + 0 * row_length);
 #else
-  if constexpr (hn::MaxLanes(D()) <= 4) {
+  if constexpr (hn::MaxLanes(D()) <= kWidth) {
     return hn::LoadU(d, p);
   } else {
     const hn::Half<D> dh;
-    const std::size_t half_rows = hn::MaxLanes(dh) / 4;
-    return hn::Combine(d, load_stamp(dh, p + half_rows * row_length, row_length),
-                       load_stamp(dh, p, row_length));
+    const std::size_t half_rows = hn::MaxLanes(dh) / kWidth;
+    return hn::Combine(d, load_stamp<kWidth>(dh, p + half_rows * row_length, row_length),
+                       load_stamp<kWidth>(dh, p, row_length));
   }
 #endif
 }
 
-template <class D, class T>
+template <int kWidth, class D, class T>
 HWY_INLINE void store_stamp(D d, hn::Vec<D> v, T* p, std::size_t row_length) {
 #if HWY_TARGET == HWY_SCALAR
   hn::StoreU(v, d, p + 0 * row_length);
 #else
-  if constexpr (hn::MaxLanes(D()) <= 4) {
+  if constexpr (hn::MaxLanes(D()) <= kWidth) {
     hn::StoreU(v, d, p);
   } else {
     const hn::Half<D> dh;
-    const std::size_t half_rows = hn::MaxLanes(dh) / 4;
-    store_stamp(dh, hn::LowerHalf(dh, v), p, row_length);
-    store_stamp(dh, hn::UpperHalf(dh, v), p + half_rows * row_length, row_length);
+    const std::size_t half_rows = hn::MaxLanes(dh) / kWidth;
+    store_stamp<kWidth>(dh, hn::LowerHalf(dh, v), p, row_length);
+    store_stamp<kWidth>(dh, hn::UpperHalf(dh, v), p + half_rows * row_length, row_length);
   }
 #endif
 }
 
-template <SpanShading kShading>
+template <SpanShading kShading, int kWidth>
 HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t,
                                    const BlockConstants& c, const StampConstants& stamp, int x,
                                    int y, FloatMask covered, const SpanTarget& target,
@@ -404,10 +409,11 @@ HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t
   FloatMask pass = covered;
   if (state.depth_test) {
     const FloatVec quantised = lane_depth(state, c, screen);
-    const FloatVec stored = load_stamp(df, depth, target.depth_row_length);
+    const FloatVec stored = load_stamp<kWidth>(df, depth, target.depth_row_length);
     pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
     if (state.depth_write) {
-      store_stamp(df, hn::IfThenElse(pass, quantised, stored), depth, target.depth_row_length);
+      store_stamp<kWidth>(df, hn::IfThenElse(pass, quantised, stored), depth,
+                          target.depth_row_length);
     }
   }
   if (hn::AllFalse(df, pass)) return 0;
@@ -423,12 +429,12 @@ HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t
                              target.color);
   } else {
     hn::Vec<PixelTag> packed = lane_color<kShading>(c, perspective);
-    const hn::Vec<PixelTag> old = load_stamp(du, color, target.color_row_length);
+    const hn::Vec<PixelTag> old = load_stamp<kWidth>(du, color, target.color_row_length);
     if (state.write_mask != 0xFFFFFFFFu) {
       packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
     }
-    store_stamp(du, hn::IfThenElse(hn::RebindMask(du, pass), packed, old), color,
-                target.color_row_length);
+    store_stamp<kWidth>(du, hn::IfThenElse(hn::RebindMask(du, pass), packed, old), color,
+                        target.color_row_length);
     return hn::CountTrue(df, pass);
   }
 }
@@ -497,6 +503,67 @@ std::uint64_t ShadeSpans(const SpanState& state, const SpanTriangle& t, const Sp
   });
 }
 
+// The end of the stamps of kWidth columns over the triangle's box, past its last column and
+// row; whether they all lie in the caller's tile (every lane of a stamp is written back).
+template <int kWidth>
+HWY_INLINE bool stamps_fit(const SmallTriangleEdges& e, const SpanTarget& target,
+                           std::size_t lanes) {
+  const int rows = static_cast<int>(lanes) / kWidth;
+  const int stamps_x1 = e.x0 + (e.x1 - e.x0 + kWidth - 1) / kWidth * kWidth;
+  const int stamps_y1 = e.y0 + (e.y1 - e.y0 + rows - 1) / rows * rows;
+  return e.x0 >= target.writable_x0 && stamps_x1 <= target.writable_x1 &&
+         e.y0 >= target.writable_y0 && stamps_y1 <= target.writable_y1;
+}
+
+// How many stamps of kWidth columns cover a box of w x h pixels.
+template <int kWidth>
+HWY_INLINE int stamp_count(int w, int h, std::size_t lanes) {
+  const int rows = static_cast<int>(lanes) / kWidth;
+  return (w + kWidth - 1) / kWidth * ((h + rows - 1) / rows);
+}
+
+// The triangle's pixels by stamps of kWidth columns (stamps_fit holds): the fragments that
+// pass, their count generated into *generated.
+template <SpanShading kShading, int kWidth>
+HWY_INLINE std::uint64_t shade_stamps(const SpanState& state, const SpanTriangle& t,
+                                      const BlockConstants& c, const SmallTriangleEdges& e,
+                                      const SpanTarget& target, std::uint64_t* generated,
+                                      PhongQueue* queue) {
+  const FloatTag df;
+  const Int32Tag di;
+  const int stamp_rows = static_cast<int>(hn::Lanes(df)) / kWidth;
+  const StampConstants stamp = stamp_constants<kWidth>();
+  hn::Vec<Int32Tag> step_x[3], step_y[3];
+  for (int i = 0; i < 3; ++i) {
+    step_x[i] = hn::Set(di, e.step_x[i]);
+    step_y[i] = hn::Set(di, e.step_y[i]);
+  }
+  std::uint64_t passed = 0;
+  for (int y = e.y0; y < e.y1; y += stamp_rows) {
+    for (int x = e.x0; x < e.x1; x += kWidth) {
+      // The exact edge tests at each lane's pixel, as in the rows of shade_small_triangle_as.
+      hn::Vec<Int32Tag> any_negative = hn::Zero(di);
+      for (int i = 0; i < 3; ++i) {
+        const std::int32_t corner =
+            e.origin[i] + e.step_x[i] * (x - e.x0) + e.step_y[i] * (y - e.y0);
+        any_negative = hn::Or(
+            any_negative, hn::Add(hn::Add(hn::Set(di, corner), hn::Mul(step_x[i], stamp.column)),
+                                  hn::Mul(step_y[i], stamp.row)));
+      }
+      const auto in_box =
+          hn::And(stamp.column < hn::Set(di, e.x1 - x), stamp.row < hn::Set(di, e.y1 - y));
+      const FloatMask covered = hn::RebindMask(df, hn::And(any_negative > hn::Set(di, -1), in_box));
+      if (hn::AllFalse(df, covered)) continue;
+      *generated += hn::CountTrue(df, covered);
+      passed += shade_stamp<kShading, kWidth>(
+          state, t, c, stamp, x, y, covered, target,
+          target.color + static_cast<std::size_t>(y) * target.color_row_length + x,
+          target.depth + static_cast<std::size_t>(y) * target.depth_row_length + x, queue);
+    }
+  }
+  return passed;
+}
+
 // ShadeSmallTriangle for a triangle shaded as kShading.
 template <SpanShading kShading>
 HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const SpanTriangle& t,
@@ -508,50 +575,31 @@ HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const S
   const std::size_t lanes = hn::Lanes(df);
   const BlockConstants c = block_constants(state, t);
   if constexpr (kShading == SpanShading::Phong) queue_side_of(state, t, *queue, target.color);
+  std::uint64_t passed = 0, generated = 0;
+
+  // Stamps (StampConstants) where the lanes make at least two rows of four (or one of eight)
+  // and every stamp over the triangle's pixels lies in the caller's tile: one stamp for a
+  // triangle of up to 4 x 4 pixels (AVX-512), where rows would take four blocks of lanes,
+  // mostly empty. Eight columns where they take fewer stamps over the box than four (a
+  // wide, low box; the bunny's small triangles, one thread: about a fifth fewer stamps).
+  if (lanes >= 8) {
+    const int w = e.x1 - e.x0, h = e.y1 - e.y0;
+    if (stamp_count<8>(w, h, lanes) < stamp_count<4>(w, h, lanes) &&
+        stamps_fit<8>(e, target, lanes)) {
+      passed = shade_stamps<kShading, 8>(state, t, c, e, target, &generated, queue);
+      *fragments = generated;
+      return passed;
+    }
+    if (stamps_fit<4>(e, target, lanes)) {
+      passed = shade_stamps<kShading, 4>(state, t, c, e, target, &generated, queue);
+      *fragments = generated;
+      return passed;
+    }
+  }
+
   const hn::Vec<Int32Tag> lane = hn::Iota(di, 0);
   hn::Vec<Int32Tag> step_x[3];
   for (int i = 0; i < 3; ++i) step_x[i] = hn::Set(di, e.step_x[i]);
-  std::uint64_t passed = 0, generated = 0;
-
-  // Stamps (StampConstants) where the lanes make at least two rows of four and every stamp
-  // over the triangle's pixels lies in the caller's tile: one stamp for a triangle of up to
-  // 4 x 4 pixels (AVX-512), where rows would take four blocks of lanes, mostly empty.
-  const int stamp_rows = static_cast<int>(lanes / 4);
-  const int stamps_x1 = e.x0 + (e.x1 - e.x0 + 3) / 4 * 4;
-  const int stamps_y1 =
-      stamp_rows > 0 ? e.y0 + (e.y1 - e.y0 + stamp_rows - 1) / stamp_rows * stamp_rows : 0;
-  if (lanes >= 8 && e.x0 >= target.writable_x0 && stamps_x1 <= target.writable_x1 &&
-      e.y0 >= target.writable_y0 && stamps_y1 <= target.writable_y1) {
-    const StampConstants stamp = stamp_constants();
-    hn::Vec<Int32Tag> step_y[3];
-    for (int i = 0; i < 3; ++i) step_y[i] = hn::Set(di, e.step_y[i]);
-    for (int y = e.y0; y < e.y1; y += stamp_rows) {
-      for (int x = e.x0; x < e.x1; x += 4) {
-        // The exact edge tests at each lane's pixel, as in the rows below.
-        hn::Vec<Int32Tag> any_negative = hn::Zero(di);
-        for (int i = 0; i < 3; ++i) {
-          const std::int32_t corner =
-              e.origin[i] + e.step_x[i] * (x - e.x0) + e.step_y[i] * (y - e.y0);
-          any_negative = hn::Or(
-              any_negative, hn::Add(hn::Add(hn::Set(di, corner), hn::Mul(step_x[i], stamp.column)),
-                                    hn::Mul(step_y[i], stamp.row)));
-        }
-        const auto in_box =
-            hn::And(stamp.column < hn::Set(di, e.x1 - x), stamp.row < hn::Set(di, e.y1 - y));
-        const FloatMask covered =
-            hn::RebindMask(df, hn::And(any_negative > hn::Set(di, -1), in_box));
-        if (hn::AllFalse(df, covered)) continue;
-        generated += hn::CountTrue(df, covered);
-        passed += shade_stamp<kShading>(
-            state, t, c, stamp, x, y, covered, target,
-            target.color + static_cast<std::size_t>(y) * target.color_row_length + x,
-            target.depth + static_cast<std::size_t>(y) * target.depth_row_length + x, queue);
-      }
-    }
-    *fragments = generated;
-    return passed;
-  }
-
   std::int32_t row_edge[3] = {e.origin[0], e.origin[1], e.origin[2]};
   for (int y = e.y0; y < e.y1; ++y) {
     FloatVec row[3];

@@ -118,6 +118,69 @@ TEST(SpanShading, MatchesThePerFragmentPath) {
   }
 }
 
+// Small triangles, which the loop draws by stamps (4 x 4 or 8 x 2 pixels with 16 lanes,
+// 4 x 2 or 8 x 1 with 8, whichever takes fewer over the triangle's box) where the stamps lie
+// in the tile, else by rows: wide and low, tall and narrow, and about square ones of up to
+// 16 pixels a side at random depths and w, many across the edges of the 128-pixel tiles,
+// against the per-fragment path as above.
+TEST(SpanShading, SmallTrianglesMatchThePerFragmentPath) {
+  for (const ShadingModel shading :
+       {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+    int largest = 0;
+    std::size_t fragments = 0;
+    for (std::uint32_t seed = 0; seed < 6; ++seed) {
+      SCOPED_TRACE(seed);
+      Scene scene = random_lit_scene(seed, shading);
+      scene.state.viewport = {0, 0, 300, 200};
+      scene.state.projection = glm::mat4(1.0f);  // clip = eye: w chosen per vertex below
+      scene.state.modelview = glm::mat4(1.0f);
+      scene.state.polygon_offset_fill = false;
+      std::mt19937 rng(seed * 7919u + 1u);
+      std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+      test::Vertices& v = scene.vertices;
+      v.positions.clear();
+      v.colors.clear();
+      v.normals.clear();
+      for (int t = 0; t < 600; ++t) {
+        const int kind = t % 3;  // wide, tall, about square
+        const float w_box = kind == 1 ? 1.0f + 2.0f * unit(rng) : 1.0f + 15.0f * unit(rng);
+        const float h_box = kind == 0 ? 1.0f + 2.0f * unit(rng) : 1.0f + 15.0f * unit(rng);
+        // Half of them near a tile edge (x 128, 256; y 128), the rest anywhere.
+        const bool near_edge = t % 2 == 0;
+        const float x0 = near_edge ? (t % 4 == 0 ? 128.0f : 256.0f) - 12.0f + 24.0f * unit(rng)
+                                   : 280.0f * unit(rng);
+        const float y0 = near_edge && t % 8 < 4 ? 116.0f + 24.0f * unit(rng) : 180.0f * unit(rng);
+        for (int k = 0; k < 3; ++k) {
+          const float px = x0 + w_box * unit(rng), py = y0 + h_box * unit(rng);
+          const float w = 0.5f + 1.5f * unit(rng);
+          const float ndc_x = px / 150.0f - 1.0f, ndc_y = py / 100.0f - 1.0f;
+          const float ndc_z = 1.8f * unit(rng) - 0.9f;
+          v.positions.emplace_back(ndc_x * w, ndc_y * w, ndc_z * w, w);
+          v.colors.emplace_back(unit(rng), unit(rng), unit(rng), unit(rng));
+          v.normals.push_back(glm::normalize(glm::vec3(unit(rng) - 0.5f, unit(rng) - 0.5f, 1.0f)));
+        }
+      }
+      DrawState per_fragment = scene.state;
+      per_fragment.alpha_test = true;
+      per_fragment.alpha_func = DepthFunc::Always;
+      DrawStats fast_stats, slow_stats;
+      const Framebuffer fast = draw_scene(scene.state, v, fast_stats);
+      const Framebuffer slow = draw_scene(per_fragment, v, slow_stats);
+      EXPECT_EQ(fast_stats.fragments_generated, slow_stats.fragments_generated);
+      EXPECT_EQ(fast_stats.fragments_passed_depth, slow_stats.fragments_passed_depth);
+      fragments += fast_stats.fragments_generated;
+      const std::size_t n = std::size_t(fast.width()) * std::size_t(fast.height());
+      EXPECT_EQ(std::memcmp(fast.depth_data(), slow.depth_data(), n * sizeof(float)), 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        largest = std::max(largest,
+                           largest_channel_difference(fast.color_data()[i], slow.color_data()[i]));
+      }
+    }
+    EXPECT_GT(fragments, 10000u);
+    EXPECT_LE(largest, shading == ShadingModel::Phong ? 1 : 0);
+  }
+}
+
 TEST(SpanShading, ColoursOutsideTheUnitRangeAndNaNPackAsThePerFragmentPath) {
   // Unlit vertex colours of NaN, infinities and values beyond [0, 1]: the loop's clamp
   // (without a NaN test on x86, where MAXPS maps NaN to 0) must pack what pack_rgba8 packs.
