@@ -52,13 +52,13 @@ struct ClientArray {
   GLuint buffer = 0;
 };
 
-// A GL 1.5 buffer object (section 2.9).
 // The smallest and largest of a draw's elements (glDrawElements' indices).
 struct ElementRange {
   std::size_t smallest = 0, largest = 0;
   bool consecutive = false;  // known to be smallest, smallest + 1, ... in order
 };
 
+// A GL 1.5 buffer object (section 2.9).
 struct BufferObject {
   std::vector<std::byte> data;
   GLenum usage = GL_STATIC_DRAW;

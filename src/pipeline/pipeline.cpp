@@ -109,8 +109,10 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
 
   const std::size_t vertex_total =
       stream.indices.empty() ? stream.vertex_count : stream.positions.count;
-  // What an index must stay below (validate's `available`).
-  const std::size_t index_limit = stream.positions.empty() ? 0 : stream.positions.count;
+  // What every vertex id of a primitive must stay below: validate's `available` for an
+  // indexed draw (checked by assembly, which reads the indices), else the vertex count.
+  const std::size_t vertex_limit =
+      stream.indices.empty() || !stream.positions.empty() ? vertex_total : 0;
   // The per-draw buffers are kept by the thread between draws (cleared, capacity kept): a
   // program drawing the same mesh every frame allocates, and faults in, nothing once warm.
   // Plain references to them, because a lambda run on a worker thread that named the
@@ -239,7 +241,7 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   stats.vertices_processed = vertex_total;
   ctx.window_vertices = window_vertices;
   if (!on_target) {
-    check_indices(stream.indices, 0, stream.indices.size(), index_limit);  // as assembly would
+    check_indices(stream.indices, 0, stream.indices.size(), vertex_limit);  // as assembly would
     if (stats_out) *stats_out = stats;
     return;  // nothing of the viewport is on the target
   }
@@ -259,7 +261,6 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   // the primitives (and checks their indices) as it bins them: no list of them is made.
   const assembly::PrimitiveSource source{call.primitive, elements, stream.indices, quad_split};
   if (tiled) {
-    const std::size_t vertex_limit = stream.indices.empty() ? vertex_total : index_limit;
     pipeline::draw_primitives_tiled(ctx, records, codes, source, vertex_limit, threads);
     if (stats_out) *stats_out = stats;
     return;
@@ -273,8 +274,8 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
         keep_largest(largest_id, source.assemble(first, last, primitives.data() + first));
       });
   // An index beyond the vertices: nothing has read through it, nothing is drawn.
-  if (!stream.indices.empty() && primitive_total > 0 && largest_id.load() >= index_limit) {
-    check_indices(stream.indices, 0, stream.indices.size(), index_limit);
+  if (primitive_total > 0 && largest_id.load() >= vertex_limit) {
+    check_indices(stream.indices, 0, stream.indices.size(), vertex_limit);
   }
   target.resolve_pending_clear();  // a deferred clear (Framebuffer), before the first pixel
   for (const assembly::Primitive& p : primitives) {

@@ -350,7 +350,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         const std::size_t n = std::min(kTinyBatch, end - i0);
         const assembly::Primitive* const batch = batches[b];
         const assembly::Primitive* const next = batches[b ^ 1];
-        const std::size_t next_n = std::min(kTinyBatch, end - std::min(end, i0 + n));
+        const std::size_t next_n = std::min(kTinyBatch, end - (i0 + n));
         if (next_n > 0 && !assemble_batch(i0 + n, batches[b ^ 1])) break;
         const bool in_lanes = tiny_lanes && i0 >= lanes_resume;
         if (in_lanes) {
