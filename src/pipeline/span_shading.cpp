@@ -88,29 +88,43 @@ HWY_INLINE Vec3Lanes interpolate3(const FloatVec weights[3], const float* v) {
 
 // shade_phong + evaluate_lighting for the state LightingConstants covers, packed to RGBA8, at
 // the interpolated eye `point` and `normal` of pixels of one side (SpanTriangle::side,
-// flip_normal).
-HWY_INLINE hn::Vec<PixelTag> phong_color(const SpanState& state, std::uint8_t side_lit,
-                                         bool flip_normal, const Vec3Lanes& point,
-                                         Vec3Lanes normal) {
+// flip_normal): K vectors of lanes at a time (light_sum_vectors).
+template <std::size_t K>
+HWY_INLINE void phong_colors(const SpanState& state, std::uint8_t side_lit, bool flip_normal,
+                             const Vec3Lanes (&point)[K], Vec3Lanes (&normal)[K],
+                             hn::Vec<PixelTag> (&packed)[K]) {
   const FloatTag df;
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
   const shade::LightingConstants& lighting = *state.lighting;
   const shade::ConstantSide& side = lighting.sides[side_lit];
-  // The interpolated normal renormalised; (0, 0, 1) where it is zero; flipped for the back.
-  const FloatVec length = hn::Sqrt(lanes::dot3(normal, normal));
-  const FloatMask has_length = length > zero;
-  const FloatVec inv_length = hn::Div(one, length);
-  normal.x = hn::IfThenElseZero(has_length, hn::Mul(normal.x, inv_length));
-  normal.y = hn::IfThenElseZero(has_length, hn::Mul(normal.y, inv_length));
-  normal.z = hn::IfThenElse(has_length, hn::Mul(normal.z, inv_length), one);
-  if (flip_normal) normal = lanes::scale3(normal, hn::Set(df, -1.0f));
-  FloatVec sum[3];
-  lanes::light_sum(lighting, side, point, normal, lanes::to_viewer_lanes(lighting, point), sum);
-  hn::Vec<PixelTag> packed = hn::ShiftLeftSame(channel_bits(hn::Set(df, side.alpha)), 24);
-  for (int c = 0; c < 3; ++c) {
-    packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(sum[c]), 8 * c));
+  Vec3Lanes to_viewer[K];
+  for (std::size_t j = 0; j < K; ++j) {
+    // The interpolated normal renormalised; (0, 0, 1) where it is zero; flipped for the back.
+    const FloatVec length = hn::Sqrt(lanes::dot3(normal[j], normal[j]));
+    const FloatMask has_length = length > zero;
+    const FloatVec inv_length = hn::Div(one, length);
+    normal[j].x = hn::IfThenElseZero(has_length, hn::Mul(normal[j].x, inv_length));
+    normal[j].y = hn::IfThenElseZero(has_length, hn::Mul(normal[j].y, inv_length));
+    normal[j].z = hn::IfThenElse(has_length, hn::Mul(normal[j].z, inv_length), one);
+    if (flip_normal) normal[j] = lanes::scale3(normal[j], hn::Set(df, -1.0f));
+    to_viewer[j] = lanes::to_viewer_lanes(lighting, point[j]);
   }
-  return packed;
+  FloatVec sum[K][3];
+  lanes::light_sum_vectors<K>(lighting, side, point, normal, to_viewer, sum);
+  for (std::size_t j = 0; j < K; ++j) {
+    packed[j] = hn::ShiftLeftSame(channel_bits(hn::Set(df, side.alpha)), 24);
+    for (int c = 0; c < 3; ++c) {
+      packed[j] = hn::Or(packed[j], hn::ShiftLeftSame(channel_bits(sum[j][c]), 8 * c));
+    }
+  }
+}
+
+// first, first + 1, ...: Highway 1.0.3's Iota(d, first) with a value known only at run time
+// writes the lanes one by one to the stack and loads them as a vector, which waits for the
+// stores (a failed store-to-load forward: 10% of sphere_6k's Phong samples on one load).
+HWY_INLINE hn::Vec<PixelTag> consecutive_from(std::uint32_t first) {
+  const PixelTag du;
+  return hn::Add(hn::Set(du, first), hn::Iota(du, 0));
 }
 
 // Helpers are forced inline: vectors passed to an out-of-line call go through memory.
@@ -178,9 +192,13 @@ HWY_INLINE hn::Vec<PixelTag> lane_color(const BlockConstants& c, const FloatVec 
   return gouraud_color(perspective, c.color);
 }
 
-// Phong's queue (PhongQueue, span_shading.hpp). Its arrays hold twice the lane count: fewer
-// than the lane count between calls, plus one vector's worth queued.
-static_assert(2 * hn::MaxLanes(FloatTag()) <= kPhongQueueCapacity);
+// Phong's queue (PhongQueue, span_shading.hpp): lit kPhongBatch vectors at a time once it
+// holds them (phong_colors), the rest when flushed. Between calls it holds fewer than that,
+// and a call queues at most one vector's worth. sphere_6k's Phong frame, one thread,
+// 1920x1080, fastest of 30 frames, three interleaved runs (/tmp/abn.sh, see the commit):
+// 1 vector 9.4-9.9 ms, 2: 7.5-7.9, 3: 6.9-7.6, 4: 6.8-7.3, 6: 7.0-7.9.
+constexpr std::size_t kPhongBatch = 4;
+static_assert((kPhongBatch + 1) * hn::MaxLanes(FloatTag()) <= kPhongQueueCapacity);
 
 // Writes the lanes of `v` that `mask` selects to p[0..], in order, and returns how many;
 // may write up to the lane count. Eight lanes (AVX2) through kCompressTable, others through
@@ -201,44 +219,75 @@ HWY_INLINE std::size_t compress_lanes(D d, hn::Vec<D> v, hn::Mask<D> mask, hn::T
   }
 }
 
-// Lights the first `n` (at most the lane count) queued pixels and writes their colours;
-// removes the lane count's worth from the queue.
+// Lights the first `n` (at most K times the lane count) queued pixels and writes their
+// colours, in queue order: a later write of a pixel wins. Removes K vectors' worth from the
+// queue.
+template <std::size_t K>
 HWY_INLINE void light_queued(const SpanState& state, PhongQueue& q, std::size_t n,
                              std::uint32_t* color) {
   const FloatTag df;
   const PixelTag du;
   const std::size_t lanes = hn::Lanes(df);
-  for (std::size_t i = n; i < lanes; ++i) {  // lanes past the queue: lit, never written
+  for (std::size_t i = n; i < K * lanes; ++i) {  // lanes past the queue: lit, never written
     for (int k = 0; k < 3; ++k) q.point[k][i] = q.normal[k][i] = 0.0f;
   }
-  const Vec3Lanes point{hn::Load(df, q.point[0]), hn::Load(df, q.point[1]),
-                        hn::Load(df, q.point[2])};
-  const Vec3Lanes normal{hn::Load(df, q.normal[0]), hn::Load(df, q.normal[1]),
-                         hn::Load(df, q.normal[2])};
-  HWY_ALIGN std::uint32_t packed[hn::MaxLanes(du)];
-  hn::Store(phong_color(state, q.side, q.flip_normal, point, normal), du, packed);
-  const std::uint32_t mask = state.write_mask;
-  for (std::size_t i = 0; i < n; ++i) {  // in queue order: a later write of a pixel wins
-    std::uint32_t& pixel = color[q.pixel[i]];
-    pixel = mask == 0xFFFFFFFFu ? packed[i] : (pixel & ~mask) | (packed[i] & mask);
+  Vec3Lanes point[K], normal[K];
+  for (std::size_t j = 0; j < K; ++j) {
+    const std::size_t at = j * lanes;
+    point[j] = {hn::Load(df, q.point[0] + at), hn::Load(df, q.point[1] + at),
+                hn::Load(df, q.point[2] + at)};
+    normal[j] = {hn::Load(df, q.normal[0] + at), hn::Load(df, q.normal[1] + at),
+                 hn::Load(df, q.normal[2] + at)};
   }
-  if (q.count <= lanes) {
+  hn::Vec<PixelTag> packed[K];
+  phong_colors<K>(state, q.side, q.flip_normal, point, normal, packed);
+  const std::uint32_t mask = state.write_mask;
+  for (std::size_t j = 0; j < K; ++j) {
+    const std::size_t at = j * lanes;
+    if (at >= n) break;
+    // A whole vector of consecutive pixels (a block of a row) is stored as one.
+    const std::uint32_t first = q.pixel[at];
+    if (mask == 0xFFFFFFFFu && n - at >= lanes &&
+        hn::AllTrue(du, hn::Eq(hn::Load(du, q.pixel + at), consecutive_from(first)))) {
+      hn::StoreU(packed[j], du, color + first);
+      continue;
+    }
+    HWY_ALIGN std::uint32_t lit[hn::MaxLanes(du)];
+    hn::Store(packed[j], du, lit);
+    for (std::size_t i = 0; i < lanes && at + i < n; ++i) {
+      std::uint32_t& pixel = color[q.pixel[at + i]];
+      pixel = mask == 0xFFFFFFFFu ? lit[i] : (pixel & ~mask) | (lit[i] & mask);
+    }
+  }
+  if (q.count <= K * lanes) {
     q.count = 0;
     return;
   }
-  q.count -= lanes;
+  q.count -= K * lanes;  // below the lane count (PhongQueue's bound)
   for (int k = 0; k < 3; ++k) {
-    hn::Store(hn::Load(df, q.point[k] + lanes), df, q.point[k]);
-    hn::Store(hn::Load(df, q.normal[k] + lanes), df, q.normal[k]);
+    hn::Store(hn::Load(df, q.point[k] + K * lanes), df, q.point[k]);
+    hn::Store(hn::Load(df, q.normal[k] + K * lanes), df, q.normal[k]);
   }
-  hn::Store(hn::Load(du, q.pixel + lanes), du, q.pixel);
+  hn::Store(hn::Load(du, q.pixel + K * lanes), du, q.pixel);
+}
+
+// Lights every queued pixel (a vector or more per call).
+HWY_INLINE void flush_queued(const SpanState& state, PhongQueue& q, std::uint32_t* color) {
+  const std::size_t lanes = hn::Lanes(FloatTag());
+  while (q.count > 0) {
+    if (q.count > lanes) {
+      light_queued<kPhongBatch>(state, q, std::min(q.count, kPhongBatch * lanes), color);
+    } else {
+      light_queued<1>(state, q, q.count, color);
+    }
+  }
 }
 
 // Makes the queue take the pixels of triangle t: a queue of the other side is lit first.
 HWY_INLINE void queue_side_of(const SpanState& state, const SpanTriangle& t, PhongQueue& q,
                               std::uint32_t* color) {
   if (q.side == t.side && q.flip_normal == t.flip_normal) return;
-  if (q.count > 0) light_queued(state, q, q.count, color);
+  flush_queued(state, q, color);
   q.side = t.side;
   q.flip_normal = t.flip_normal;
 }
@@ -259,22 +308,41 @@ HWY_INLINE std::size_t queue_phong_lanes(const SpanState& state, const SpanTrian
   for (int k = 0; k < 6; ++k) compress_lanes(df, *values[k], pass, queued[k] + q.count);
   const std::size_t added = compress_lanes(du, pixel, hn::RebindMask(du, pass), q.pixel + q.count);
   q.count += added;
-  if (q.count >= hn::Lanes(df)) light_queued(state, q, hn::Lanes(df), color);
+  if (q.count >= kPhongBatch * hn::Lanes(df)) {
+    light_queued<kPhongBatch>(state, q, kPhongBatch * hn::Lanes(df), color);
+  }
   return added;
 }
 
+// queue_phong_lanes for a whole block whose every lane passes, at consecutive colour-buffer
+// indices from `first`: nothing to compress.
+HWY_INLINE void queue_phong_block(const SpanState& state, const SpanTriangle& t,
+                                  const FloatVec perspective[3], std::uint32_t first, PhongQueue& q,
+                                  std::uint32_t* color) {
+  const FloatTag df;
+  const PixelTag du;
+  const Vec3Lanes point = interpolate3(perspective, t.vertex_values);
+  const Vec3Lanes normal = interpolate3(perspective, t.vertex_values + SpanTriangle::kEyeNormals);
+  const FloatVec* values[6] = {&point.x, &point.y, &point.z, &normal.x, &normal.y, &normal.z};
+  float* queued[6] = {q.point[0], q.point[1], q.point[2], q.normal[0], q.normal[1], q.normal[2]};
+  for (int k = 0; k < 6; ++k) hn::StoreU(*values[k], df, queued[k] + q.count);
+  hn::StoreU(consecutive_from(first), du, q.pixel + q.count);
+  q.count += hn::Lanes(df);
+  if (q.count >= kPhongBatch * hn::Lanes(df)) {
+    light_queued<kPhongBatch>(state, q, kPhongBatch * hn::Lanes(df), color);
+  }
+}
+
 // One block of lanes of row y from column x: the `covered` lanes weighted, depth-tested,
-// shaded and written (Phong: queued, `queue` lit into `color`, the target's colour buffer;
-// with `write_full_blocks`, when the queue holds none of an earlier triangle's pixels, a whole
-// block whose every lane passes is lit and written at once). `row` holds the weights' row parts
+// shaded and written (Phong: queued, `queue` lit into `color`, the target's colour buffer).
+// `row` holds the weights' row parts
 // (WeightPlanes::row_part) of y; `whole_block`: the block lies in the writable columns
 // (SpanTarget). Returns how many lanes passed the depth test.
 template <SpanShading kShading>
 HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t,
                                    const BlockConstants& c, const FloatVec row[3], int x,
                                    FloatMask covered, bool whole_block, std::uint32_t* color_row,
-                                   float* depth_row, PhongQueue* queue, std::uint32_t* color,
-                                   bool write_full_blocks) {
+                                   float* depth_row, PhongQueue* queue, std::uint32_t* color) {
   const FloatTag df;
   const PixelTag du;
   FloatVec screen[3], perspective[3];
@@ -294,20 +362,13 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
   }
   if constexpr (kShading == SpanShading::Phong) {  // hidden blocks queue nothing
     if (hn::AllFalse(df, pass)) return 0;
-    if (write_full_blocks && whole_block && hn::AllTrue(df, pass)) {  // lit now: no lane idle
-      hn::Vec<PixelTag> packed =
-          phong_color(state, t.side, t.flip_normal, interpolate3(perspective, t.vertex_values),
-                      interpolate3(perspective, t.vertex_values + SpanTriangle::kEyeNormals));
-      if (state.write_mask != 0xFFFFFFFFu) {
-        const hn::Vec<PixelTag> old = hn::LoadU(du, color_row + x);
-        packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
-      }
-      hn::StoreU(packed, du, color_row + x);
-      return hn::Lanes(df);
-    }
     const auto first =
         static_cast<std::uint32_t>(color_row - color) + static_cast<std::uint32_t>(x);
-    return queue_phong_lanes(state, t, perspective, pass, hn::Iota(du, first), *queue, color);
+    if (hn::AllTrue(df, pass)) {
+      queue_phong_block(state, t, perspective, first, *queue, color);
+      return hn::Lanes(df);
+    }
+    return queue_phong_lanes(state, t, perspective, pass, consecutive_from(first), *queue, color);
   } else {  // hidden blocks too: the branch would cost more than the shading it skips
     hn::Vec<PixelTag> packed = lane_color<kShading>(c, perspective);
     const hn::Mask<PixelTag> write = hn::RebindMask(du, pass);
@@ -453,11 +514,7 @@ HWY_INLINE std::uint64_t shade_spans_as(const SpanState& state, const SpanTriang
   const FloatTag df;
   const std::size_t lanes = hn::Lanes(df);
   const BlockConstants c = block_constants(state, t);
-  if constexpr (kShading == SpanShading::Phong) {
-    // Full blocks are written at once: none of an earlier triangle's pixels may wait.
-    if (queue->count > 0) light_queued(state, *queue, queue->count, target.color);
-    queue_side_of(state, t, *queue, target.color);
-  }
+  if constexpr (kShading == SpanShading::Phong) queue_side_of(state, t, *queue, target.color);
   std::uint64_t passed = 0;
   for (std::size_t n = 0; n < count; ++n) {
     const Span& span = spans[n];
@@ -475,7 +532,7 @@ HWY_INLINE std::uint64_t shade_spans_as(const SpanState& state, const SpanTriang
       const bool whole_block =
           x >= target.writable_x0 && x + static_cast<int>(lanes) <= target.writable_x1;
       passed += shade_block<kShading>(state, t, c, row, x, covered, whole_block, color_row,
-                                      depth_row, queue, target.color, true);
+                                      depth_row, queue, target.color);
     }
   }
   return passed;
@@ -624,7 +681,7 @@ HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const S
       const bool whole_block =
           x >= target.writable_x0 && x + static_cast<int>(lanes) <= target.writable_x1;
       passed += shade_block<kShading>(state, t, c, row, x, covered, whole_block, color_row,
-                                      depth_row, queue, target.color, false);
+                                      depth_row, queue, target.color);
     }
     for (int i = 0; i < 3; ++i) row_edge[i] += e.step_y[i];
   }
@@ -641,8 +698,7 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
 }
 
 void FlushPhongQueue(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {
-  const std::size_t lanes = hn::Lanes(FloatTag());
-  while (queue.count > 0) light_queued(state, queue, std::min(queue.count, lanes), color);
+  flush_queued(state, queue, color);
 }
 
 }  // namespace softgl::pipeline::HWY_NAMESPACE

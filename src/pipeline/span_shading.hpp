@@ -95,17 +95,19 @@ struct SmallTriangleEdges {
 // Phong's lighting is most of a lit pixel's time, and one triangle's pixels rarely fill whole
 // vectors of lanes (a small triangle's stamps, the ends of a row's run): the loop queues each
 // pixel that passes the depth test — its interpolated eye position and normal, and its index
-// in the colour buffer — and lights the queue a whole vector at a time, across triangles,
-// writing the colours in the order the pixels were queued. Lanes are lit independently, so
+// in the colour buffer — and lights the queue a few whole vectors at a time, across triangles,
+// writing the colours in the order the pixels were queued (whole blocks too: lighting several
+// vectors at once keeps the core busy where one vector's chain of divisions, square roots,
+// Log and Exp would leave it waiting). Lanes are lit independently, so
 // each pixel gets the bits it would have got lit alone; a later triangle's pixel queued after
 // an earlier one's at the same place is written after it, as drawing in order writes it. The
 // depth is written when the pixel is queued; only the colour waits. The queue holds pixels of
 // one side (`side`, `flip_normal`: SpanTriangle's) and of one draw's SpanState; whoever keeps
 // it across triangles flushes it (flush_phong_queue) before any other write of the colour
 // buffer it points into, and at the end.
-inline constexpr std::size_t kPhongQueueCapacity = 128;  // twice the widest target's lanes
+inline constexpr std::size_t kPhongQueueCapacity = 128;  // (batch + 1) x widest target's lanes
 struct PhongQueue {
-  std::size_t count = 0;  // below the lane count between triangles
+  std::size_t count = 0;  // below the batch's lane count between triangles
   std::uint8_t side = 0;
   bool flip_normal = false;
   alignas(64) float point[3][kPhongQueueCapacity];

@@ -10,6 +10,8 @@
 #define SOFTGL_SHADE_LIGHTING_LANES_INL_H_
 #endif
 
+#include <cstddef>
+
 #include <hwy/highway.h>
 
 #include <hwy/contrib/math/math-inl.h>
@@ -54,56 +56,84 @@ HWY_INLINE Vec3Lanes to_viewer_lanes(const LightingConstants& lighting, const Ve
 // The unclamped red, green and blue of the lit colour of `side` at eye-space `point` with
 // unit `normal` (already facing the side lit), the viewer direction from to_viewer_lanes;
 // alpha is side.alpha. Highlights use exp(n log(N.H)) of Highway's math library instead of
-// std::pow: within a few float ulps of it.
+// std::pow: within a few float ulps of it. K vectors of lanes at a time, each step for all K
+// before the next: one vector's steps form a chain of dependent square roots, divisions,
+// Log and Exp that leaves the core's units mostly idle, and K independent chains fill them
+// (the per-pixel Phong loop lights several queued vectors at once). Each lane's arithmetic
+// is the same whatever K.
+template <std::size_t K>
+HWY_INLINE void light_sum_vectors(const LightingConstants& lighting, const ConstantSide& side,
+                                  const Vec3Lanes (&point)[K], const Vec3Lanes (&normal)[K],
+                                  const Vec3Lanes (&to_viewer)[K], LaneVec (&sum)[K][3]) {
+  const LaneTag df;
+  const LaneVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  for (std::size_t j = 0; j < K; ++j) {
+    for (int c = 0; c < 3; ++c) sum[j][c] = hn::Set(df, side.emission_and_global_ambient[c]);
+  }
+  for (int i = 0; i < lighting.light_count; ++i) {
+    const ConstantLight& light = lighting.lights[i];
+    Vec3Lanes to_light[K];
+    LaneVec attenuation[K];
+    for (std::size_t j = 0; j < K; ++j) {
+      attenuation[j] = one;
+      if (light.positional) {
+        const Vec3Lanes towards{hn::Sub(hn::Set(df, light.position.x), point[j].x),
+                                hn::Sub(hn::Set(df, light.position.y), point[j].y),
+                                hn::Sub(hn::Set(df, light.position.z), point[j].z)};
+        const LaneVec distance = hn::Sqrt(dot3(towards, towards));
+        to_light[j] = scale3(towards, hn::IfThenElseZero(distance > zero, hn::Div(one, distance)));
+        // distance_attenuation: 1 / (kc + kl d + kq d^2), capped; 1 where not positive.
+        const LaneVec denominator = hn::Add(
+            hn::Add(hn::Set(df, light.constant), hn::Mul(hn::Set(df, light.linear), distance)),
+            hn::Mul(hn::Mul(hn::Set(df, light.quadratic), distance), distance));
+        attenuation[j] = hn::IfThenElse(
+            denominator > zero, hn::Min(hn::Div(one, denominator), hn::Set(df, 1e30f)), one);
+      } else {
+        to_light[j] = {hn::Set(df, light.direction.x), hn::Set(df, light.direction.y),
+                       hn::Set(df, light.direction.z)};
+      }
+    }
+    LaneVec n_dot_l[K], cosine[K];
+    for (std::size_t j = 0; j < K; ++j) {
+      n_dot_l[j] = dot3(normal[j], to_light[j]);
+      // Blinn-Phong: max(N.H, 0)^shininess where N.L > 0 (pow(0, 0) = 1).
+      const Vec3Lanes half_vector = normalize_or_zero({hn::Add(to_light[j].x, to_viewer[j].x),
+                                                       hn::Add(to_light[j].y, to_viewer[j].y),
+                                                       hn::Add(to_light[j].z, to_viewer[j].z)});
+      cosine[j] = hn::Max(dot3(normal[j], half_vector), zero);
+    }
+    LaneVec highlight[K];
+    for (std::size_t j = 0; j < K; ++j) {
+      highlight[j] = one;
+      if (side.shininess != 0.0f) {
+        const auto lit = cosine[j] > zero;
+        const LaneVec exponent = hn::Max(
+            hn::Mul(hn::Set(df, side.shininess), hn::Log(df, hn::IfThenElse(lit, cosine[j], one))),
+            hn::Set(df, -87.0f));  // below that the highlight is 0 in any colour
+        highlight[j] = hn::IfThenElseZero(lit, hn::Exp(df, exponent));
+      }
+      highlight[j] = hn::IfThenElseZero(n_dot_l[j] > zero, highlight[j]);
+    }
+    for (std::size_t j = 0; j < K; ++j) {
+      const LaneVec diffuse = hn::Mul(attenuation[j], hn::Max(n_dot_l[j], zero));
+      const LaneVec specular = hn::Mul(attenuation[j], highlight[j]);
+      for (int c = 0; c < 3; ++c) {
+        sum[j][c] = hn::Add(sum[j][c], hn::Mul(attenuation[j], hn::Set(df, side.ambient[i][c])));
+        sum[j][c] = hn::Add(sum[j][c], hn::Mul(diffuse, hn::Set(df, side.diffuse[i][c])));
+        sum[j][c] = hn::Add(sum[j][c], hn::Mul(specular, hn::Set(df, side.specular[i][c])));
+      }
+    }
+  }
+}
+
+// light_sum_vectors of one vector of lanes.
 HWY_INLINE void light_sum(const LightingConstants& lighting, const ConstantSide& side,
                           const Vec3Lanes& point, const Vec3Lanes& normal,
                           const Vec3Lanes& to_viewer, LaneVec sum[3]) {
-  const LaneTag df;
-  const LaneVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-  for (int c = 0; c < 3; ++c) sum[c] = hn::Set(df, side.emission_and_global_ambient[c]);
-  for (int i = 0; i < lighting.light_count; ++i) {
-    const ConstantLight& light = lighting.lights[i];
-    Vec3Lanes to_light;
-    LaneVec attenuation = one;
-    if (light.positional) {
-      const Vec3Lanes towards{hn::Sub(hn::Set(df, light.position.x), point.x),
-                              hn::Sub(hn::Set(df, light.position.y), point.y),
-                              hn::Sub(hn::Set(df, light.position.z), point.z)};
-      const LaneVec distance = hn::Sqrt(dot3(towards, towards));
-      to_light = scale3(towards, hn::IfThenElseZero(distance > zero, hn::Div(one, distance)));
-      // distance_attenuation: 1 / (kc + kl d + kq d^2), capped; 1 where not positive.
-      const LaneVec denominator = hn::Add(
-          hn::Add(hn::Set(df, light.constant), hn::Mul(hn::Set(df, light.linear), distance)),
-          hn::Mul(hn::Mul(hn::Set(df, light.quadratic), distance), distance));
-      attenuation = hn::IfThenElse(denominator > zero,
-                                   hn::Min(hn::Div(one, denominator), hn::Set(df, 1e30f)), one);
-    } else {
-      to_light = {hn::Set(df, light.direction.x), hn::Set(df, light.direction.y),
-                  hn::Set(df, light.direction.z)};
-    }
-    const LaneVec n_dot_l = dot3(normal, to_light);
-    // Blinn-Phong: max(N.H, 0)^shininess where N.L > 0 (pow(0, 0) = 1).
-    const Vec3Lanes half_vector =
-        normalize_or_zero({hn::Add(to_light.x, to_viewer.x), hn::Add(to_light.y, to_viewer.y),
-                           hn::Add(to_light.z, to_viewer.z)});
-    const LaneVec cosine = hn::Max(dot3(normal, half_vector), zero);
-    LaneVec highlight = one;
-    if (side.shininess != 0.0f) {
-      const auto lit = cosine > zero;
-      const LaneVec exponent = hn::Max(
-          hn::Mul(hn::Set(df, side.shininess), hn::Log(df, hn::IfThenElse(lit, cosine, one))),
-          hn::Set(df, -87.0f));  // below that the highlight is 0 in any colour
-      highlight = hn::IfThenElseZero(lit, hn::Exp(df, exponent));
-    }
-    highlight = hn::IfThenElseZero(n_dot_l > zero, highlight);
-    const LaneVec diffuse = hn::Mul(attenuation, hn::Max(n_dot_l, zero));
-    const LaneVec specular = hn::Mul(attenuation, highlight);
-    for (int c = 0; c < 3; ++c) {
-      sum[c] = hn::Add(sum[c], hn::Mul(attenuation, hn::Set(df, side.ambient[i][c])));
-      sum[c] = hn::Add(sum[c], hn::Mul(diffuse, hn::Set(df, side.diffuse[i][c])));
-      sum[c] = hn::Add(sum[c], hn::Mul(specular, hn::Set(df, side.specular[i][c])));
-    }
-  }
+  const Vec3Lanes points[1] = {point}, normals[1] = {normal}, viewers[1] = {to_viewer};
+  LaneVec sums[1][3];
+  light_sum_vectors<1>(lighting, side, points, normals, viewers, sums);
+  for (int c = 0; c < 3; ++c) sum[c] = sums[0][c];
 }
 
 }  // namespace softgl::shade::HWY_NAMESPACE
