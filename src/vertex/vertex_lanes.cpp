@@ -1,7 +1,7 @@
 // process_vertices_lanes (vertex_lanes.hpp), once per SIMD target through Highway's
 // foreach_target, the best one picked at run time (HWY_DYNAMIC_DISPATCH). Attributes are
-// gathered into one vector per component (structure of arrays), transformed and lit a vector
-// at a time, and written back as ClipVertex records.
+// gathered into one vector per component (structure of arrays), transformed and lit a few
+// vectors at a time, and written back as ClipVertex records.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "vertex/vertex_lanes.cpp"
 #include <hwy/foreach_target.h>  // must come before highway.h
@@ -84,14 +84,22 @@ HWY_INLINE Vec3Lanes transform3(const glm::mat3& m, const FloatVec v[3]) {
   return {r[0], r[1], r[2]};
 }
 
-// evaluate_lighting's clamp of the lit colour to [0, 1], alpha from the side.
-HWY_INLINE void lit_color(const shade::LightingConstants& lighting, const shade::ConstantSide& side,
-                          const Vec3Lanes& point, const Vec3Lanes& normal,
-                          const Vec3Lanes& to_viewer, FloatVec out[4]) {
+// evaluate_lighting's clamp of the lit colour to [0, 1], alpha from the side, for K vectors
+// of vertices at once (light_sum_vectors: K independent chains keep the core busy).
+template <std::size_t K>
+HWY_INLINE void lit_colors(const shade::LightingConstants& lighting,
+                           const shade::ConstantSide& side, const Vec3Lanes (&point)[K],
+                           const Vec3Lanes (&normal)[K], const Vec3Lanes (&to_viewer)[K],
+                           FloatVec (&out)[K][4]) {
   const FloatTag df;
-  lanes::light_sum(lighting, side, point, normal, to_viewer, out);
-  for (int c = 0; c < 3; ++c) out[c] = hn::Min(hn::Max(out[c], hn::Zero(df)), hn::Set(df, 1.0f));
-  out[3] = hn::Set(df, side.alpha);
+  FloatVec sum[K][3];
+  lanes::light_sum_vectors<K>(lighting, side, point, normal, to_viewer, sum);
+  for (std::size_t j = 0; j < K; ++j) {
+    for (int c = 0; c < 3; ++c) {
+      out[j][c] = hn::Min(hn::Max(sum[j][c], hn::Zero(df)), hn::Set(df, 1.0f));
+    }
+    out[j][3] = hn::Set(df, side.alpha);
+  }
 }
 
 // textbook::outcode_3d in lanes: the bits of the planes x = -+gx w, y = -+gy w, z = -+w that
@@ -191,88 +199,146 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
   }
 }
 
-void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transforms,
-                          const shade::LightingConstants* lighting, const VertexStream& stream,
-                          std::size_t begin, std::size_t end, ClipVertex* out,
-                          const ScreenOutputs& screen) {
+// One vector of vertices on its way through ProcessVerticesLanes.
+struct VertexLanes {
+  std::size_t first = 0, n = 0;  // vertices first..first+n-1
+  FloatVec clip[4], color[4], front[4], back[4];
+  Vec3Lanes point, normal;
+};
+
+// The results of one vector of vertices, interleaved (x0 y0 z0 w0 x1 ...) so that each
+// vertex's vectors are copied into its ClipVertex whole.
+struct InterleavedBuffers {
+  HWY_ALIGN float clip[4 * kMaxLanes];
+  HWY_ALIGN float front[4 * kMaxLanes];
+  HWY_ALIGN float back[4 * kMaxLanes];
+  HWY_ALIGN float texcoord[4 * kMaxLanes];
+  HWY_ALIGN float position[3 * kMaxLanes];
+  HWY_ALIGN float normal[3 * kMaxLanes];
+};
+
+// K vectors of vertices from `first` (the last may hold fewer than the lane count; none is
+// empty): fetched, transformed, lit together (lit_colors), then written back one by one.
+template <std::size_t K>
+HWY_INLINE void process_vertex_vectors(const DrawState& state, const VertexTransforms& transforms,
+                                       const shade::LightingConstants* lighting,
+                                       const VertexStream& stream, std::size_t first,
+                                       std::size_t end, ClipVertex* out,
+                                       const ScreenOutputs& screen, bool second,
+                                       InterleavedBuffers& buffers) {
   const FloatTag df;
   const std::size_t lanes_total = hn::Lanes(df);
   const FloatVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-  // A ClipVertex's second cache line only where the draw reads it (needs_second_varyings):
-  // 1M separate tiny triangles, Gouraud, 2 threads, see the commit for the measured change.
-  // No ClipVertex at all where `out` is null: the window vertices and codes alone.
-  const bool second = needs_second_varyings(state);
-  // The results of one vector of vertices, interleaved (x0 y0 z0 w0 x1 ...) so that each
-  // vertex's vectors are copied into its ClipVertex whole, written back at the end of each
-  // step.
-  HWY_ALIGN float clip_out[4 * kMaxLanes], front_out[4 * kMaxLanes], back_out[4 * kMaxLanes],
-      texcoord_out[4 * kMaxLanes], position_out[3 * kMaxLanes], normal_out[3 * kMaxLanes];
+  VertexLanes v[K];
+  for (std::size_t j = 0; j < K; ++j) {
+    VertexLanes& b = v[j];
+    b.first = first + j * lanes_total;
+    b.n = std::min(lanes_total, end - b.first);
+    FloatVec object[4], normal_in[4];
+    gather(stream.positions, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), b.first, b.n, object);
+    gather(stream.colors, stream.current_color, b.first, b.n, b.color);
+    gather(stream.normals, glm::vec4(stream.current_normal, 0.0f), b.first, b.n, normal_in);
 
-  for (std::size_t first = begin; first < end; first += lanes_total) {
-    const std::size_t n = std::min(lanes_total, end - first);
-    FloatVec object[4], normal_in[4], color[4];
-    gather(stream.positions, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), first, n, object);
-    gather(stream.colors, stream.current_color, first, n, color);
-    gather(stream.normals, glm::vec4(stream.current_normal, 0.0f), first, n, normal_in);
-
-    FloatVec eye[4], clip[4];
+    FloatVec eye[4];
     transform4(transforms.modelview, object, eye);
-    transform4(transforms.modelview_projection, object, clip);
+    transform4(transforms.modelview_projection, object, b.clip);
     const FloatVec w = hn::IfThenElse(hn::Ne(eye[3], zero), eye[3], one);
-    const Vec3Lanes point{hn::Div(eye[0], w), hn::Div(eye[1], w), hn::Div(eye[2], w)};
-    Vec3Lanes normal = transform3(transforms.normal_matrix, normal_in);
+    b.point = {hn::Div(eye[0], w), hn::Div(eye[1], w), hn::Div(eye[2], w)};
+    b.normal = transform3(transforms.normal_matrix, normal_in);
     if (state.normalize) {
-      const FloatVec length = hn::Sqrt(lanes::dot3(normal, normal));
+      const FloatVec length = hn::Sqrt(lanes::dot3(b.normal, b.normal));
       const auto has_length = length > zero;
-      normal = {hn::IfThenElse(has_length, hn::Div(normal.x, length), normal.x),
-                hn::IfThenElse(has_length, hn::Div(normal.y, length), normal.y),
-                hn::IfThenElse(has_length, hn::Div(normal.z, length), normal.z)};
+      b.normal = {hn::IfThenElse(has_length, hn::Div(b.normal.x, length), b.normal.x),
+                  hn::IfThenElse(has_length, hn::Div(b.normal.y, length), b.normal.y),
+                  hn::IfThenElse(has_length, hn::Div(b.normal.z, length), b.normal.z)};
     }
+  }
 
-    FloatVec front[4], back[4];
-    if (lighting == nullptr) {
-      for (int c = 0; c < 4; ++c) front[c] = back[c] = color[c];
-    } else {
-      const Vec3Lanes to_viewer = lanes::to_viewer_lanes(*lighting, point);
-      lit_color(*lighting, lighting->sides[0], point, normal, to_viewer, front);
-      if (state.light.two_sided) {  // the back: flipped normal, back material
-        const FloatVec minus = hn::Set(df, -1.0f);
-        lit_color(*lighting, lighting->sides[1], point, lanes::scale3(normal, minus), to_viewer,
-                  back);
-      } else {
-        for (int c = 0; c < 4; ++c) back[c] = front[c];
+  if (lighting == nullptr) {
+    for (std::size_t j = 0; j < K; ++j) {
+      for (int c = 0; c < 4; ++c) v[j].front[c] = v[j].back[c] = v[j].color[c];
+    }
+  } else {
+    Vec3Lanes points[K], normals[K], to_viewer[K];
+    for (std::size_t j = 0; j < K; ++j) {
+      points[j] = v[j].point;
+      normals[j] = v[j].normal;
+      to_viewer[j] = lanes::to_viewer_lanes(*lighting, v[j].point);
+    }
+    FloatVec lit[K][4];
+    lit_colors<K>(*lighting, lighting->sides[0], points, normals, to_viewer, lit);
+    for (std::size_t j = 0; j < K; ++j) {
+      for (int c = 0; c < 4; ++c) v[j].front[c] = v[j].back[c] = lit[j][c];
+    }
+    if (state.light.two_sided) {  // the back: flipped normal, back material
+      const FloatVec minus = hn::Set(df, -1.0f);
+      for (std::size_t j = 0; j < K; ++j) normals[j] = lanes::scale3(normals[j], minus);
+      lit_colors<K>(*lighting, lighting->sides[1], points, normals, to_viewer, lit);
+      for (std::size_t j = 0; j < K; ++j) {
+        for (int c = 0; c < 4; ++c) v[j].back[c] = lit[j][c];
       }
     }
+  }
 
-    hn::StoreInterleaved4(clip[0], clip[1], clip[2], clip[3], df, clip_out);
-    hn::StoreInterleaved4(front[0], front[1], front[2], front[3], df, front_out);
-    hn::StoreInterleaved3(point.x, point.y, point.z, df, position_out);
-    hn::StoreInterleaved3(normal.x, normal.y, normal.z, df, normal_out);
-    for (std::size_t i = 0; out != nullptr && i < n; ++i) {
-      ClipVertex& v = out[first + i];
-      Varyings& o = v.varyings;
-      std::memcpy(&v.clip, clip_out + 4 * i, sizeof(v.clip));
-      std::memcpy(&o.front_color, front_out + 4 * i, sizeof(o.front_color));
-      std::memcpy(&o.eye_position, position_out + 3 * i, sizeof(o.eye_position));
-      std::memcpy(&o.eye_normal, normal_out + 3 * i, sizeof(o.eye_normal));
+  for (std::size_t j = 0; j < K; ++j) {
+    const VertexLanes& b = v[j];
+    hn::StoreInterleaved4(b.clip[0], b.clip[1], b.clip[2], b.clip[3], df, buffers.clip);
+    hn::StoreInterleaved4(b.front[0], b.front[1], b.front[2], b.front[3], df, buffers.front);
+    hn::StoreInterleaved3(b.point.x, b.point.y, b.point.z, df, buffers.position);
+    hn::StoreInterleaved3(b.normal.x, b.normal.y, b.normal.z, df, buffers.normal);
+    for (std::size_t i = 0; out != nullptr && i < b.n; ++i) {
+      ClipVertex& vertex = out[b.first + i];
+      Varyings& o = vertex.varyings;
+      std::memcpy(&vertex.clip, buffers.clip + 4 * i, sizeof(vertex.clip));
+      std::memcpy(&o.front_color, buffers.front + 4 * i, sizeof(o.front_color));
+      std::memcpy(&o.eye_position, buffers.position + 3 * i, sizeof(o.eye_position));
+      std::memcpy(&o.eye_normal, buffers.normal + 3 * i, sizeof(o.eye_normal));
     }
     if (second && out != nullptr) {
       FloatVec texcoord_in[4], texcoord[4];
-      gather(stream.texcoords, stream.current_texcoord, first, n, texcoord_in);
+      gather(stream.texcoords, stream.current_texcoord, b.first, b.n, texcoord_in);
       transform4(state.texture_matrix, texcoord_in, texcoord);
-      hn::StoreInterleaved4(back[0], back[1], back[2], back[3], df, back_out);
-      hn::StoreInterleaved4(texcoord[0], texcoord[1], texcoord[2], texcoord[3], df, texcoord_out);
-      for (std::size_t i = 0; i < n; ++i) {
-        Varyings& o = out[first + i].varyings;
-        std::memcpy(&o.back_color, back_out + 4 * i, sizeof(o.back_color));
-        std::memcpy(&o.texcoord, texcoord_out + 4 * i, sizeof(o.texcoord));
+      hn::StoreInterleaved4(b.back[0], b.back[1], b.back[2], b.back[3], df, buffers.back);
+      hn::StoreInterleaved4(texcoord[0], texcoord[1], texcoord[2], texcoord[3], df,
+                            buffers.texcoord);
+      for (std::size_t i = 0; i < b.n; ++i) {
+        Varyings& o = out[b.first + i].varyings;
+        std::memcpy(&o.back_color, buffers.back + 4 * i, sizeof(o.back_color));
+        std::memcpy(&o.texcoord, buffers.texcoord + 4 * i, sizeof(o.texcoord));
         o.front_secondary = glm::vec3(0.0f);
         o.back_secondary = glm::vec3(0.0f);
       }
     }
     if (screen.mapping != nullptr) {
-      screen_lanes(screen, clip, first, n, out, {clip_out, front_out, position_out, normal_out});
+      screen_lanes(screen, b.clip, b.first, b.n, out,
+                   {buffers.clip, buffers.front, buffers.position, buffers.normal});
     }
+  }
+}
+
+// Vectors of vertices lit kVertexBatch at a time (lit_colors), the rest one at a time.
+// tiny_1m Gouraud (3M lit vertices a frame), one thread, fastest of 10 frames, three
+// interleaved runs: 1 vector 47.6-50.2 ms, 2: 44.2-45.1, 4: 43.4-44.2, 8: 44.5-46.7.
+constexpr std::size_t kVertexBatch = 4;
+
+void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transforms,
+                          const shade::LightingConstants* lighting, const VertexStream& stream,
+                          std::size_t begin, std::size_t end, ClipVertex* out,
+                          const ScreenOutputs& screen) {
+  const std::size_t lanes_total = hn::Lanes(FloatTag());
+  // A ClipVertex's second cache line only where the draw reads it (needs_second_varyings):
+  // 1M separate tiny triangles, Gouraud, 2 threads, see the commit for the measured change.
+  // No ClipVertex at all where `out` is null: the window vertices and codes alone.
+  const bool second = needs_second_varyings(state);
+  InterleavedBuffers buffers;
+  std::size_t first = begin;
+  for (; end - first >= kVertexBatch * lanes_total; first += kVertexBatch * lanes_total) {
+    process_vertex_vectors<kVertexBatch>(state, transforms, lighting, stream, first, end, out,
+                                         screen, second, buffers);
+  }
+  for (; first < end; first += lanes_total) {
+    process_vertex_vectors<1>(state, transforms, lighting, stream, first, end, out, screen, second,
+                              buffers);
   }
 }
 
