@@ -104,6 +104,57 @@ HWY_INLINE FloatVec gather_field(const WindowVertex* window, Int32Vec vertex, in
                          hn::Add(fields, hn::Set(di, offset)));
 }
 
+#if HWY_TARGET != HWY_SCALAR
+// Vector d of 16-byte blocks, block b the four floats at blocks[b].
+template <class D>
+HWY_INLINE hn::Vec<D> load_blocks(D d, const float* const* blocks) {
+  constexpr std::size_t kBlocks = hn::MaxLanes(D()) / 4;
+  if constexpr (kBlocks == 1) {
+    return hn::LoadU(d, blocks[0]);
+  } else {
+    const hn::Half<D> dh;
+    return hn::Combine(d, load_blocks(dh, blocks + kBlocks / 2), load_blocks(dh, blocks));
+  }
+}
+
+// Fields offset..offset+3 (in floats) of the window vertices vertex[0..lanes-1], a vector
+// each: gather_field's values, from one 16-byte load per lane, put together a block of four
+// lanes at a time and transposed within the blocks. A gather of 16 lanes costs about 4 ns on
+// this project's AMD EPYC (Zen 5), four times what the loads and shuffles of four fields do
+// (see the commit); the scalar target keeps the gathers.
+#endif
+template <class D>
+HWY_INLINE void load_fields4(D d, const WindowVertex* window, const std::int32_t* vertex,
+                             int offset, hn::Vec<D> out[4]) {
+#if HWY_TARGET == HWY_SCALAR
+  (void)d;
+  const Int32Vec lanes = hn::Load(Int32Tag(), vertex);
+  for (int f = 0; f < 4; ++f) out[f] = gather_field(window, lanes, offset + f);
+#else
+  static_assert(hn::MaxLanes(D()) % 4 == 0);
+  {
+    constexpr std::size_t kBlocks = hn::MaxLanes(D()) / 4;
+    const float* at[4][kBlocks];  // at[k][b]: lane 4 b + k
+    for (std::size_t b = 0; b < kBlocks; ++b) {
+      for (int k = 0; k < 4; ++k) {
+        at[k][b] = reinterpret_cast<const float*>(window + vertex[4 * b + k]) + offset;
+      }
+    }
+    const hn::Vec<D> a = load_blocks(d, at[0]), b = load_blocks(d, at[1]);
+    const hn::Vec<D> c = load_blocks(d, at[2]), e = load_blocks(d, at[3]);
+    const hn::Repartition<std::uint64_t, D> d64;
+    const auto ab_low = hn::BitCast(d64, hn::InterleaveLower(d, a, b));   // a0 b0 a1 b1
+    const auto ce_low = hn::BitCast(d64, hn::InterleaveLower(d, c, e));   // c0 e0 c1 e1
+    const auto ab_high = hn::BitCast(d64, hn::InterleaveUpper(d, a, b));  // a2 b2 a3 b3
+    const auto ce_high = hn::BitCast(d64, hn::InterleaveUpper(d, c, e));  // c2 e2 c3 e3
+    out[0] = hn::BitCast(d, hn::InterleaveLower(d64, ab_low, ce_low));
+    out[1] = hn::BitCast(d, hn::InterleaveUpper(d64, ab_low, ce_low));
+    out[2] = hn::BitCast(d, hn::InterleaveLower(d64, ab_high, ce_high));
+    out[3] = hn::BitCast(d, hn::InterleaveUpper(d64, ab_high, ce_high));
+  }
+#endif
+}
+
 // raster::snap_to_subpixel in float: d = 256 v is exact, and its rounding half away from
 // zero, trunc(d) plus the sign where |d - trunc(d)| >= 1/2, is exact as well; the result lies
 // within the setup's range (raster::kMaxWindowCoordinate), well inside int32.
@@ -117,11 +168,16 @@ HWY_INLINE Int32Vec snap(FloatVec v) {
 }
 
 HWY_INLINE Corner gather_corner(const WindowVertex* window, const VertexCodes* codes,
-                                Int32Vec vertex) {
+                                Int32Vec vertex, const std::int32_t* vertex_lanes) {
   const Int32Tag di;
   Corner c;
-  c.x = gather_field(window, vertex, layout::kX);
-  c.y = gather_field(window, vertex, layout::kX + 1);
+  static_assert(layout::kZ == layout::kX + 2 && layout::kInvW == layout::kX + 3);
+  FloatVec position[4];  // x, y, z, 1 / w
+  load_fields4(FloatTag(), window, vertex_lanes, layout::kX, position);
+  c.x = position[0];
+  c.y = position[1];
+  c.z = position[2];
+  c.inv_w = position[3];
   const auto* code_bytes = reinterpret_cast<const std::int32_t*>(codes);
   const Int32Vec offsets = hn::Mul(vertex, hn::Set(di, static_cast<int>(sizeof(VertexCodes))));
   c.codes = hn::GatherOffset(di, code_bytes, offsets);
@@ -131,23 +187,26 @@ HWY_INLINE Corner gather_corner(const WindowVertex* window, const VertexCodes* c
   return c;
 }
 
-// The corner's depth and 1 / w, and what its shading interpolates: the front colour
-// (Gouraud) or the eye position and normal (Phong); zeros for what it does not read.
-HWY_INLINE void gather_shading(const WindowVertex* window, Int32Vec vertex, SpanShading shading,
-                               Corner& c) {
+// What the corner's shading interpolates: the front colour (Gouraud) or the eye position and
+// normal (Phong); zeros for what it does not read.
+HWY_INLINE void gather_shading(const WindowVertex* window, const std::int32_t* vertex_lanes,
+                               SpanShading shading, Corner& c) {
   const FloatTag df;
-  c.z = gather_field(window, vertex, layout::kZ);
-  c.inv_w = gather_field(window, vertex, layout::kInvW);
-  for (int ch = 0; ch < 4; ++ch) {
-    c.color[ch] = shading == SpanShading::Gouraud
-                      ? gather_field(window, vertex, layout::kColor + ch)
-                      : hn::Zero(df);
-  }
-  for (int e = 0; e < 6; ++e) {
-    c.eye[e] = shading == SpanShading::Phong
-                   ? gather_field(window, vertex,
-                                  e < 3 ? layout::kEyePosition + e : layout::kEyeNormal + e - 3)
-                   : hn::Zero(df);
+  for (int ch = 0; ch < 4; ++ch) c.color[ch] = hn::Zero(df);
+  for (int e = 0; e < 6; ++e) c.eye[e] = hn::Zero(df);
+  if (shading == SpanShading::Gouraud) {
+    load_fields4(df, window, vertex_lanes, layout::kColor, c.color);
+  } else if (shading == SpanShading::Phong) {
+    // Position x y z and normal x; then position z and normal x y z (the last four floats).
+    static_assert(layout::kEyeNormal == layout::kEyePosition + 3 &&
+                  layout::kEyeNormal + 3 == layout::kStride);
+    FloatVec first[4], last[4];
+    load_fields4(df, window, vertex_lanes, layout::kEyePosition, first);
+    load_fields4(df, window, vertex_lanes, layout::kEyeNormal - 1, last);
+    for (int e = 0; e < 3; ++e) {
+      c.eye[e] = first[e];
+      c.eye[3 + e] = last[1 + e];
+    }
   }
 }
 
@@ -308,8 +367,12 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
                                 hn::Set(di, static_cast<int>(corners.corner[0][0])));
     }
     const WindowVertex* window = ctx.window_vertices.data();
+    HWY_ALIGN std::int32_t index_lanes[3][kMaxLanes];
     Corner v[3];
-    for (int k = 0; k < 3; ++k) v[k] = gather_corner(window, codes, index[k]);
+    for (int k = 0; k < 3; ++k) {
+      hn::Store(index[k], di, index_lanes[k]);
+      v[k] = gather_corner(window, codes, index[k], index_lanes[k]);
+    }
     // Flat takes the provoking vertex's front colour from its window vertex when it is a
     // corner (else the triangle is the scalar path's: prepare_triangle reads the varyings).
     const Int32Mask corner_provokes =
@@ -454,7 +517,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     }
 
     // The shading's corners, in the setup's counter-clockwise order.
-    for (int k = 0; k < 3; ++k) gather_shading(window, index[k], shading, v[k]);
+    for (int k = 0; k < 3; ++k) gather_shading(window, index_lanes[k], shading, v[k]);
     const FloatMask clockwise_f = hn::RebindMask(df, clockwise);
     const auto swap_floats = [&](FloatVec& f1, FloatVec& f2) {
       const FloatVec first_one = f1;
@@ -467,10 +530,9 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     for (int e = 0; e < 6 && phong; ++e) swap_floats(v[1].eye[e], v[2].eye[e]);
     FloatVec flat_channel[4] = {hn::Zero(df), hn::Zero(df), hn::Zero(df), hn::Zero(df)};
     if (shading == SpanShading::Flat) {
-      const Int32Vec from = hn::IfThenElse(corner_provokes, provoking, index[0]);
-      for (int ch = 0; ch < 4; ++ch) {
-        flat_channel[ch] = gather_field(window, from, layout::kColor + ch);
-      }
+      HWY_ALIGN std::int32_t from[kMaxLanes];
+      hn::Store(hn::IfThenElse(corner_provokes, provoking, index[0]), di, from);
+      load_fields4(df, window, from, layout::kColor, flat_channel);
     }
 
     // The tiny ones' candidates tested (for_each_covered_pixel's order), then the weight

@@ -6,6 +6,7 @@
 // lines, large points, polygon modes, blending, depth, scissor, fog, textures,
 // flat/Gouraud/Phong. `make test-tsan` runs these under ThreadSanitizer.
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 
 #include <algorithm>
 #include <cstring>
@@ -410,7 +411,7 @@ TEST(Threads, TinyTrianglesAllCulledInLanesAreCountedAsTheSerialLoopCountsThem) 
 
 // Phong triangles through the span loop, which a tile lights a vector of queued pixels at a
 // time across its triangles (PhongQueue) and the serial loop after each triangle: small ones
-// (stamps) and large ones (runs: full blocks written at once, the rest queued) overlapping
+// (stamps) and large ones (runs: full blocks queued whole, the rest compressed) overlapping
 // under depth functions that let later triangles overwrite earlier ones' queued pixels, both
 // facings under two-sided lighting (the queue changes side), colour masks, back faces drawn
 // as outlines, and in a third of the scenes a triangle to clip, drawn by the tile's general
@@ -465,6 +466,26 @@ Scene phong_scene(std::uint32_t seed, int width, int height) {
 
 TEST(Threads, PhongPixelsLitAcrossTrianglesAreTheSerialLoops) {
   expect_tiles_draw_the_serial_loops(phong_scene, 24, 2000);
+}
+
+// The tests above run the SIMD target Highway's dispatch picks for this machine; these run
+// every target the build compiled that the machine can execute (AVX-512, AVX2, SSE4, ...),
+// each against the serial loops of the same target: the vertex lanes, the tiny triangles'
+// lanes (their loads of four fields, block by block, differ with the lane count), the span
+// loop and the Phong queue's batches.
+TEST(Threads, EverySimdTargetDrawsTheSerialLoops) {
+  struct BackToTheMachinesTargets {
+    ~BackToTheMachinesTargets() { hwy::SetSupportedTargetsForTest(0); }
+  } restore;
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t target : targets) {
+    SCOPED_TRACE(hwy::TargetName(target));
+    hwy::SetSupportedTargetsForTest(target);
+    expect_tiles_draw_the_serial_loops(tiny_lanes_scene, 4, 300);
+    expect_tiles_draw_the_serial_loops(tiny_lanes_indexed_scene, 5, 300);
+    expect_tiles_draw_the_serial_loops(phong_scene, 4, 2000);
+  }
 }
 
 TEST(Threads, ClearsDeferredBetweenDrawsAreTheSameOnEveryThreadCount) {
