@@ -56,6 +56,12 @@ struct PreparedFragment {
   float depth = 0.0f;
   std::uint32_t color = 0;
 };
+// What the lanes leave of a Phong fragment besides its PreparedFragment: the eye position and
+// normal interpolated at its pixel as the span loop interpolates them (queue_phong_lanes),
+// lit in its tile only if it passes the depth test (draw_prepared_phong_fragments).
+struct PhongFragmentValues {
+  float point[3] = {}, normal[3] = {};
+};
 // A triangle settles its fragments so when its candidate pixels are at most this many.
 inline constexpr int kMaxPreparedFragments = 4;
 
@@ -89,17 +95,16 @@ void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle);
 // The depth test and writes of prepared fragments fragment_at(0) .. fragment_at(count - 1) in
 // that order, as the span loop makes them (their pixels lie in ctx.tile_rect): the test
 // against the stored depth, the depth written where it passes and writes are on (nothing
-// tested or written without the test), the colour through the colour mask. Inline, with the
-// buffers looked up once for a run of them: tiny_1m's tiles take a million a frame, and one
-// out-of-line call each was 65 instructions a fragment.
-template <class FragmentAt>
-void draw_prepared_fragments(DrawContext& ctx, std::size_t count, FragmentAt&& fragment_at) {
+// tested or written without the test), then passed_at(k, f, colour-buffer index) for each
+// that passes; the counts. Inline, with the buffers looked up once for a run of them: tiny_1m's
+// tiles take a million a frame, and one out-of-line call each was 65 instructions a fragment.
+template <class FragmentAt, class Passed>
+void test_prepared_fragments(DrawContext& ctx, std::size_t count, FragmentAt&& fragment_at,
+                             Passed&& passed_at) {
   const SpanState& state = ctx.span_state;
   float* const depth = ctx.target.depth_data();
-  std::uint32_t* const color = ctx.target.color_data();
   const auto depth_row = static_cast<std::size_t>(ctx.target.width());
   const auto color_row = static_cast<std::size_t>(ctx.target.row_length());
-  const std::uint32_t mask = state.write_mask;
   std::uint64_t passed = 0;
   for (std::size_t k = 0; k < count; ++k) {
     const PreparedFragment& f = fragment_at(k);
@@ -110,11 +115,52 @@ void draw_prepared_fragments(DrawContext& ctx, std::size_t count, FragmentAt&& f
       if (state.depth_write) stored = f.depth;
     }
     ++passed;
-    std::uint32_t& pixel = color[y * color_row + x];
-    pixel = (pixel & ~mask) | (f.color & mask);
+    passed_at(k, f, y * color_row + x);
   }
   ctx.stats.fragments_generated += count;
   ctx.stats.fragments_passed_depth += passed;
+}
+
+// test_prepared_fragments, each colour that passes written through the colour mask.
+template <class FragmentAt>
+void draw_prepared_fragments(DrawContext& ctx, std::size_t count, FragmentAt&& fragment_at) {
+  std::uint32_t* const color = ctx.target.color_data();
+  const std::uint32_t mask = ctx.span_state.write_mask;
+  test_prepared_fragments(ctx, count, fragment_at,
+                          [&](std::size_t, const PreparedFragment& f, std::size_t index) {
+                            std::uint32_t& pixel = color[index];
+                            pixel = (pixel & ~mask) | (f.color & mask);
+                          });
+}
+
+// draw_prepared_fragments for the fragments of a Phong draw: those that pass the depth test
+// join the context's Phong queue (DrawContext::phong_queue, a tile's: keep_phong_queue) with
+// their values (PhongFragmentValues), lit a batch at a time with the span loop's pixels, in
+// the order they were queued; their colour is written then.
+template <class FragmentAt, class ValuesAt>
+void draw_prepared_phong_fragments(DrawContext& ctx, std::size_t count, FragmentAt&& fragment_at,
+                                   ValuesAt&& values_at) {
+  const SpanState& state = ctx.span_state;
+  std::uint32_t* const color = ctx.target.color_data();
+  PhongQueue& queue = ctx.phong_queue;
+  // The lanes' fragments are of front faces: the front side, the normal as it is.
+  if (queue.side != 0 || queue.flip_normal) {
+    flush_phong_queue(state, queue, color);
+    queue.side = 0;
+    queue.flip_normal = false;
+  }
+  const std::size_t batch = phong_batch_pixels();
+  test_prepared_fragments(ctx, count, fragment_at,
+                          [&](std::size_t k, const PreparedFragment&, std::size_t index) {
+                            const PhongFragmentValues& values = values_at(k);
+                            const std::size_t at = queue.count++;
+                            for (int c = 0; c < 3; ++c) {
+                              queue.point[c][at] = values.point[c];
+                              queue.normal[c][at] = values.normal[c];
+                            }
+                            queue.pixel[at] = static_cast<std::uint32_t>(index);
+                            if (queue.count >= batch) light_phong_batch(state, queue, color);
+                          });
 }
 // Lights and writes the Phong pixels the context's span loop queued (DrawContext::phong_queue).
 // Inline: every triangle of the serial loop and every general primitive of a tile asks, and

@@ -697,6 +697,14 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
   });
 }
 
+std::size_t PhongBatchPixels() {
+  return kPhongBatch * hn::Lanes(FloatTag());
+}
+
+void LightPhongBatch(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {
+  light_queued<kPhongBatch>(state, queue, kPhongBatch * hn::Lanes(FloatTag()), color);
+}
+
 void FlushPhongQueue(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {
   flush_queued(state, queue, color);
 }
@@ -710,6 +718,16 @@ namespace softgl::pipeline {
 HWY_EXPORT(ShadeSpans);
 HWY_EXPORT(ShadeSmallTriangle);
 HWY_EXPORT(FlushPhongQueue);
+HWY_EXPORT(PhongBatchPixels);
+HWY_EXPORT(LightPhongBatch);
+
+std::size_t phong_batch_pixels() {
+  return HWY_DYNAMIC_DISPATCH(PhongBatchPixels)();
+}
+
+void light_phong_batch(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {
+  HWY_DYNAMIC_DISPATCH(LightPhongBatch)(state, queue, color);
+}
 
 std::uint64_t shade_spans(const SpanState& state, const SpanTriangle& triangle, const Span* spans,
                           std::size_t count, const SpanTarget& target, PhongQueue* phong_queue) {

@@ -115,6 +115,12 @@ struct PhongQueue {
   alignas(64) std::uint32_t pixel[kPhongQueueCapacity];  // y * color_row_length + x
 };
 
+// How many queued pixels the loop lights at once (a few vectors of the target's lanes): a
+// queue is below it between calls of the loop.
+std::size_t phong_batch_pixels();
+// Lights and writes the first phong_batch_pixels() of `queue`, which holds at least that
+// many, into `color`; keeps the rest.
+void light_phong_batch(const SpanState& state, PhongQueue& queue, std::uint32_t* color);
 // Lights and writes every pixel in `queue` into `color` (SpanTarget::color); empties it.
 void flush_phong_queue(const SpanState& state, PhongQueue& queue, std::uint32_t* color);
 

@@ -124,6 +124,34 @@ class ThreadScratch {
   DrawContext& ctx_;
 };
 
+// The Phong values (TinyBatch::phong_values) of the fragments of lane j, appended to `out` in
+// the order its fragments were binned. Out of line, as is draw_phong_fragment_run: the
+// Gouraud and flat loops they sit in measured 3-4% slower with them inlined (tiny_1m).
+[[gnu::noinline]] void keep_phong_values(const TinyBatch& lanes, std::size_t j,
+                                         std::vector<PhongFragmentValues>& out) {
+  for (int s = 0; s < kMaxPreparedFragments; ++s) {
+    if (((lanes.covered[j] >> s) & 1u) == 0) continue;
+    PhongFragmentValues& values = out.emplace_back();
+    for (int c = 0; c < 3; ++c) {
+      values.point[c] = lanes.phong_values[s][c][j];
+      values.normal[c] = lanes.phong_values[s][3 + c][j];
+    }
+  }
+}
+
+// A run of `count` fragment entries of a Phong draw's bin (draw_prepared_phong_fragments).
+[[gnu::noinline]] void draw_phong_fragment_run(DrawContext& ctx, const std::uint32_t* entries,
+                                               std::size_t count,
+                                               const std::vector<PreparedFragment>& made,
+                                               const std::vector<PhongFragmentValues>& values) {
+  draw_prepared_phong_fragments(
+      ctx, count,
+      [&](std::size_t j) -> const PreparedFragment& { return made[entries[j] & ~kFragmentBit]; },
+      [&](std::size_t j) -> const PhongFragmentValues& {
+        return values[entries[j] & ~kFragmentBit];
+      });
+}
+
 void dispatch(DrawContext& ctx, std::span<const ClipVertex> vertices,
               std::span<const VertexCodes> codes, const assembly::Primitive& p) {
   switch (p.count) {
@@ -208,10 +236,13 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   thread_local std::vector<std::uint32_t> kept_owner;
   thread_local std::vector<std::vector<PreparedTriangle>> kept_records;
   thread_local std::vector<std::vector<PreparedFragment>> kept_fragments;
+  thread_local std::vector<std::vector<PhongFragmentValues>> kept_phong_values;
   TileBins& bins = kept_bins;
   std::vector<std::uint32_t>& owner = kept_owner;
   std::vector<std::vector<PreparedTriangle>>& records = kept_records;
   std::vector<std::vector<PreparedFragment>>& fragments = kept_fragments;
+  // Phong draws: the values of fragments[chunk][i] at phong_values[chunk][i].
+  std::vector<std::vector<PhongFragmentValues>>& phong_values = kept_phong_values;
   bins.reset(grid, chunks);
   // Sized, not filled: owner[i] is read only for a primitive entry of the bins, and pass 1
   // writes it before binning the primitive (a fill was 4 MB written on one thread for 1M
@@ -226,6 +257,8 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   std::atomic<bool> bad_index{false};       // a primitive names a vertex beyond vertex_limit
   if (prepare && records.size() < chunks) records.resize(chunks);
   if (prepare && fragments.size() < chunks) fragments.resize(chunks);
+  const bool phong_fragments = tiny_lanes && ctx.state.shading == ShadingModel::Phong;
+  if (phong_fragments && phong_values.size() < chunks) phong_values.resize(chunks);
   std::vector<DrawStats> chunk_stats(chunks);
   parallel_for_range(chunks, 1, threads, [&](std::size_t first, std::size_t last) {
     for (std::size_t chunk = first; chunk < last; ++chunk) {
@@ -236,6 +269,9 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       std::vector<PreparedTriangle>* chunk_records = prepare ? &records[chunk] : nullptr;
       std::vector<PreparedFragment>* chunk_fragments = prepare ? &fragments[chunk] : nullptr;
       if (chunk_fragments != nullptr) chunk_fragments->clear();  // its capacity kept
+      std::vector<PhongFragmentValues>* chunk_phong =
+          phong_fragments ? &phong_values[chunk] : nullptr;
+      if (chunk_phong != nullptr) chunk_phong->clear();
       std::uint32_t prepared = 0;
       TinyFragments tiny;
       TinyBatch lanes;
@@ -280,6 +316,8 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           for (int s = 0; s < kMaxPreparedFragments; ++s) {
             if ((lanes.covered[j] >> s) & 1u) bin_fragment(lanes.fragment[s][j]);
           }
+          // A Phong draw's fragments all come from the lanes: their values in the same order.
+          if (chunk_phong != nullptr) keep_phong_values(lanes, j, *chunk_phong);
         }
         return lanes.outcome[j] != TinyOutcome::Scalar;
       };
@@ -454,14 +492,18 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
             draw_prepared_triangle(t, records[chunk][entry & ~kRecordBit]);
             continue;
           }
-          if (entry & kFragmentBit) {  // never of a Phong draw: its queue is empty
+          if (entry & kFragmentBit) {
             // The run of fragment entries from here, in bin order.
             std::size_t run = 1;
             while (k + run < bin.size() && (bin[k + run] & kFragmentBit)) ++run;
             const std::vector<PreparedFragment>& made = fragments[chunk];
-            draw_prepared_fragments(t, run, [&](std::size_t j) -> const PreparedFragment& {
-              return made[bin[k + j] & ~kFragmentBit];
-            });
+            if (phong_fragments) {  // queued with the records' Phong pixels, in bin order
+              draw_phong_fragment_run(t, bin.data() + k, run, made, phong_values[chunk]);
+            } else {
+              draw_prepared_fragments(t, run, [&](std::size_t j) -> const PreparedFragment& {
+                return made[bin[k + j] & ~kFragmentBit];
+              });
+            }
             k += run - 1;
             continue;
           }

@@ -505,8 +505,9 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     const Int32Mask settled = hn::AndNot(scalar, accepted);
     // Set up: tiny ones to shade here, the others to prepare (a PreparedTriangle record).
     const Int32Mask drawn = hn::And(settled, set_up);
-    // (Phong's tiny triangles that cover a centre get records too: prepare_triangle shades
-    // no Phong fragments while preparing, the tiles light only what passes the depth test.)
+    // (Phong's tiny ones leave fragments with their eye positions and normals, not colours:
+    // the tiles light only what passes the depth test. prepare_triangle gives them records,
+    // whose pixels the tiles light with the same values: the same picture.)
     const Int32Mask large = hn::And(drawn, hn::Gt(candidates, hn::Set(di, kMaxPreparedFragments)));
     out.accepted += static_cast<std::uint32_t>(hn::CountTrue(di, settled));
     out.culled += static_cast<std::uint32_t>(hn::CountTrue(di, hn::And(settled, culled)));
@@ -594,8 +595,8 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     for (int s = 0; s < kMaxPreparedFragments; ++s) {
       covered_bits = hn::Or(covered_bits, hn::IfThenElseZero(covered[s], hn::Set(di, 1 << s)));
     }
-    const Int32Mask prepared = phong ? hn::Or(large, hn::Ne(covered_bits, zero)) : large;
-    for (int s = 0; s < kMaxPreparedFragments && !phong; ++s) {
+    const Int32Mask prepared = large;
+    for (int s = 0; s < kMaxPreparedFragments; ++s) {
       if (hn::AllFalse(di, covered[s])) continue;
       const FloatVec offset_x = hn::ConvertTo(df, column[s]);
       const FloatVec offset_y = hn::ConvertTo(df, row[s]);
@@ -608,13 +609,20 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
       z = hn::Add(z, hn::Zero(df));  // the polygon offset, 0
       const FloatVec depth = quantised_depth_lanes(ctx.span_state, z);
       PixelVec color = flat;
-      if (gouraud) {
+      if (gouraud || phong) {
         FloatVec perspective[3] = {hn::Mul(screen[0], v[0].inv_w), hn::Mul(screen[1], v[1].inv_w),
                                    hn::Mul(screen[2], v[2].inv_w)};
         const FloatVec inv_sum = hn::Div(
             hn::Set(df, 1.0f), hn::Add(hn::Add(perspective[0], perspective[1]), perspective[2]));
         for (FloatVec& w : perspective) w = hn::Mul(w, inv_sum);
-        color = gouraud_color(perspective, colors);
+        if (gouraud) color = gouraud_color(perspective, colors);
+        // Phong: interpolate3 of the span loop (span_shading.cpp) on the record's values.
+        for (int e = 0; e < 6 && phong; ++e) {
+          const FloatVec value = hn::Add(
+              hn::Add(hn::Mul(perspective[0], v[0].eye[e]), hn::Mul(perspective[1], v[1].eye[e])),
+              hn::Mul(perspective[2], v[2].eye[e]));
+          hn::StoreU(value, df, out.phong_values[s][e] + t0);
+        }
       }
       const PixelVec px = hn::BitCast(du, hn::Add(box_x0, column[s]));
       const PixelVec py = hn::BitCast(du, hn::Add(box_y0, row[s]));

@@ -4,8 +4,9 @@
 // lie within a few pixels of each other — the trivial accept by the outcodes, facing and
 // culling, the snapped setup, and then either (flat or Gouraud, at most
 // kMaxPreparedFragments candidate pixels) the exact coverage of its candidate centres and the
-// shading of the covered ones, or its PreparedTriangle record — in the same integer and IEEE
-// operations in the same order, so every fragment, record and count is the one
+// shading of the covered ones (Phong: their interpolated eye positions and normals, lit in
+// their tile if they pass the depth test), or its PreparedTriangle record — in the same integer and
+// IEEE operations in the same order, so every fragment, record and count is the one
 // prepare_triangle makes. A triangle the lanes cannot settle so (clipping, a longer triangle,
 // the back side of two-sided lighting) is left to prepare_triangle.
 //
@@ -40,6 +41,10 @@ struct TinyBatch {
   std::uint32_t records = 0;             // how many records were written
   // prepare_triangle's counts for the triangles settled here (none for the Scalar ones).
   std::uint32_t accepted = 0, culled = 0, rasterized = 0;
+  // Phong: each fragment's eye position (x y z) and normal (x y z), by candidate, value and
+  // triangle; the fragment's colour is left 0. (Last: the fields above stay as compact as
+  // they were for the other shadings.)
+  float phong_values[kMaxPreparedFragments][6][kTinyBatch];
 };
 
 // The vertices of kTinyBatch primitives, indices into ctx.window_vertices and the codes:
