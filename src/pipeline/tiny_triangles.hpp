@@ -2,13 +2,16 @@
 // Small triangles prepared several at a time, one triangle a SIMD lane: what
 // prepare_triangle (primitive_stages.hpp) does with a triangle of a tiled draw whose corners
 // lie within a few pixels of each other — the trivial accept by the outcodes, facing and
-// culling, the snapped setup, and then either (flat or Gouraud, at most
-// kMaxPreparedFragments candidate pixels) the exact coverage of its candidate centres and the
-// shading of the covered ones (Phong: their interpolated eye positions and normals, lit in
-// their tile if they pass the depth test), or its PreparedTriangle record — in the same integer and
-// IEEE operations in the same order, so every fragment, record and count is the one
-// prepare_triangle makes. A triangle the lanes cannot settle so (clipping, a longer triangle,
-// the back side of two-sided lighting) is left to prepare_triangle.
+// culling, the snapped setup, and then either (at most kMaxPreparedFragments candidate
+// pixels) the exact coverage of its candidate centres and the shading of the covered ones,
+// or its PreparedTriangle record — in the same integer and IEEE operations in the same
+// order, so every fragment, record and count is the one prepare_triangle makes. One
+// exception, for speed: a tiny Phong triangle's covered centres become fragments carrying
+// the eye position and normal interpolated there (PhongFragmentValues), which their tile
+// lights if they pass the depth test, where prepare_triangle makes a record whose pixels the
+// tile lights with the same values: the same picture. A triangle the lanes cannot settle so
+// (clipping, a longer triangle, the back side of two-sided lighting) is left to
+// prepare_triangle.
 //
 // Why: 1M separate tiny triangles spend about half their frame in prepare_triangle and its
 // setup one at a time (callgrind, docs/PERFORMANCE.md), nearly all of it on triangles that
