@@ -271,6 +271,11 @@ HWY_INLINE void light_queued(const SpanState& state, PhongQueue& q, std::size_t 
   hn::Store(hn::Load(du, q.pixel + K * lanes), du, q.pixel);
 }
 
+// Lights the queue's first batch (it holds at least kPhongBatch vectors).
+HWY_INLINE void light_batch(const SpanState& state, PhongQueue& q, std::uint32_t* color) {
+  light_queued<kPhongBatch>(state, q, kPhongBatch * hn::Lanes(FloatTag()), color);
+}
+
 // Lights every queued pixel (a vector or more per call).
 HWY_INLINE void flush_queued(const SpanState& state, PhongQueue& q, std::uint32_t* color) {
   const std::size_t lanes = hn::Lanes(FloatTag());
@@ -294,7 +299,9 @@ HWY_INLINE void queue_side_of(const SpanState& state, const SpanTriangle& t, Pho
 
 // Queues the lanes of `pass` at colour-buffer indices `pixel`: the eye position and normal
 // of triangle t interpolated with the lanes' perspective weights (as shade_phong
-// interpolates them); lights a vector when the queue holds one. Returns how many it queued.
+// interpolates them); lights a batch when the queue holds one. Returns how many it queued.
+// A vector whose every lane passes (a whole block, mostly) is stored as it is: nothing to
+// compress.
 HWY_INLINE std::size_t queue_phong_lanes(const SpanState& state, const SpanTriangle& t,
                                          const FloatVec perspective[3], FloatMask pass,
                                          hn::Vec<PixelTag> pixel, PhongQueue& q,
@@ -305,32 +312,17 @@ HWY_INLINE std::size_t queue_phong_lanes(const SpanState& state, const SpanTrian
   const Vec3Lanes normal = interpolate3(perspective, t.vertex_values + SpanTriangle::kEyeNormals);
   const FloatVec* values[6] = {&point.x, &point.y, &point.z, &normal.x, &normal.y, &normal.z};
   float* queued[6] = {q.point[0], q.point[1], q.point[2], q.normal[0], q.normal[1], q.normal[2]};
-  for (int k = 0; k < 6; ++k) compress_lanes(df, *values[k], pass, queued[k] + q.count);
-  const std::size_t added = compress_lanes(du, pixel, hn::RebindMask(du, pass), q.pixel + q.count);
+  std::size_t added = hn::Lanes(df);
+  if (hn::AllTrue(df, pass)) {
+    for (int k = 0; k < 6; ++k) hn::StoreU(*values[k], df, queued[k] + q.count);
+    hn::StoreU(pixel, du, q.pixel + q.count);
+  } else {
+    for (int k = 0; k < 6; ++k) compress_lanes(df, *values[k], pass, queued[k] + q.count);
+    added = compress_lanes(du, pixel, hn::RebindMask(du, pass), q.pixel + q.count);
+  }
   q.count += added;
-  if (q.count >= kPhongBatch * hn::Lanes(df)) {
-    light_queued<kPhongBatch>(state, q, kPhongBatch * hn::Lanes(df), color);
-  }
+  if (q.count >= kPhongBatch * hn::Lanes(df)) light_batch(state, q, color);
   return added;
-}
-
-// queue_phong_lanes for a whole block whose every lane passes, at consecutive colour-buffer
-// indices from `first`: nothing to compress.
-HWY_INLINE void queue_phong_block(const SpanState& state, const SpanTriangle& t,
-                                  const FloatVec perspective[3], std::uint32_t first, PhongQueue& q,
-                                  std::uint32_t* color) {
-  const FloatTag df;
-  const PixelTag du;
-  const Vec3Lanes point = interpolate3(perspective, t.vertex_values);
-  const Vec3Lanes normal = interpolate3(perspective, t.vertex_values + SpanTriangle::kEyeNormals);
-  const FloatVec* values[6] = {&point.x, &point.y, &point.z, &normal.x, &normal.y, &normal.z};
-  float* queued[6] = {q.point[0], q.point[1], q.point[2], q.normal[0], q.normal[1], q.normal[2]};
-  for (int k = 0; k < 6; ++k) hn::StoreU(*values[k], df, queued[k] + q.count);
-  hn::StoreU(consecutive_from(first), du, q.pixel + q.count);
-  q.count += hn::Lanes(df);
-  if (q.count >= kPhongBatch * hn::Lanes(df)) {
-    light_queued<kPhongBatch>(state, q, kPhongBatch * hn::Lanes(df), color);
-  }
 }
 
 // One block of lanes of row y from column x: the `covered` lanes weighted, depth-tested,
@@ -364,10 +356,6 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
     if (hn::AllFalse(df, pass)) return 0;
     const auto first =
         static_cast<std::uint32_t>(color_row - color) + static_cast<std::uint32_t>(x);
-    if (hn::AllTrue(df, pass)) {
-      queue_phong_block(state, t, perspective, first, *queue, color);
-      return hn::Lanes(df);
-    }
     return queue_phong_lanes(state, t, perspective, pass, consecutive_from(first), *queue, color);
   } else {  // hidden blocks too: the branch would cost more than the shading it skips
     hn::Vec<PixelTag> packed = lane_color<kShading>(c, perspective);
@@ -702,7 +690,7 @@ std::size_t PhongBatchPixels() {
 }
 
 void LightPhongBatch(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {
-  light_queued<kPhongBatch>(state, queue, kPhongBatch * hn::Lanes(FloatTag()), color);
+  light_batch(state, queue, color);
 }
 
 void FlushPhongQueue(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {

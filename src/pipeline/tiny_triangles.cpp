@@ -117,12 +117,13 @@ HWY_INLINE hn::Vec<D> load_blocks(D d, const float* const* blocks) {
   }
 }
 
+#endif
+
 // Fields offset..offset+3 (in floats) of the window vertices vertex[0..lanes-1], a vector
 // each: gather_field's values, from one 16-byte load per lane, put together a block of four
 // lanes at a time and transposed within the blocks. A gather of 16 lanes costs about 4 ns on
 // this project's AMD EPYC (Zen 5), four times what the loads and shuffles of four fields do
 // (see the commit); the scalar target keeps the gathers.
-#endif
 template <class D>
 HWY_INLINE void load_fields4(D d, const WindowVertex* window, const std::int32_t* vertex,
                              int offset, hn::Vec<D> out[4]) {
@@ -132,26 +133,24 @@ HWY_INLINE void load_fields4(D d, const WindowVertex* window, const std::int32_t
   for (int f = 0; f < 4; ++f) out[f] = gather_field(window, lanes, offset + f);
 #else
   static_assert(hn::MaxLanes(D()) % 4 == 0);
-  {
-    constexpr std::size_t kBlocks = hn::MaxLanes(D()) / 4;
-    const float* at[4][kBlocks];  // at[k][b]: lane 4 b + k
-    for (std::size_t b = 0; b < kBlocks; ++b) {
-      for (int k = 0; k < 4; ++k) {
-        at[k][b] = reinterpret_cast<const float*>(window + vertex[4 * b + k]) + offset;
-      }
+  constexpr std::size_t kBlocks = hn::MaxLanes(D()) / 4;
+  const float* at[4][kBlocks];  // at[k][b]: lane 4 b + k
+  for (std::size_t b = 0; b < kBlocks; ++b) {
+    for (int k = 0; k < 4; ++k) {
+      at[k][b] = reinterpret_cast<const float*>(window + vertex[4 * b + k]) + offset;
     }
-    const hn::Vec<D> a = load_blocks(d, at[0]), b = load_blocks(d, at[1]);
-    const hn::Vec<D> c = load_blocks(d, at[2]), e = load_blocks(d, at[3]);
-    const hn::Repartition<std::uint64_t, D> d64;
-    const auto ab_low = hn::BitCast(d64, hn::InterleaveLower(d, a, b));   // a0 b0 a1 b1
-    const auto ce_low = hn::BitCast(d64, hn::InterleaveLower(d, c, e));   // c0 e0 c1 e1
-    const auto ab_high = hn::BitCast(d64, hn::InterleaveUpper(d, a, b));  // a2 b2 a3 b3
-    const auto ce_high = hn::BitCast(d64, hn::InterleaveUpper(d, c, e));  // c2 e2 c3 e3
-    out[0] = hn::BitCast(d, hn::InterleaveLower(d64, ab_low, ce_low));
-    out[1] = hn::BitCast(d, hn::InterleaveUpper(d64, ab_low, ce_low));
-    out[2] = hn::BitCast(d, hn::InterleaveLower(d64, ab_high, ce_high));
-    out[3] = hn::BitCast(d, hn::InterleaveUpper(d64, ab_high, ce_high));
   }
+  const hn::Vec<D> a = load_blocks(d, at[0]), b = load_blocks(d, at[1]);
+  const hn::Vec<D> c = load_blocks(d, at[2]), e = load_blocks(d, at[3]);
+  const hn::Repartition<std::uint64_t, D> d64;
+  const auto ab_low = hn::BitCast(d64, hn::InterleaveLower(d, a, b));   // a0 b0 a1 b1
+  const auto ce_low = hn::BitCast(d64, hn::InterleaveLower(d, c, e));   // c0 e0 c1 e1
+  const auto ab_high = hn::BitCast(d64, hn::InterleaveUpper(d, a, b));  // a2 b2 a3 b3
+  const auto ce_high = hn::BitCast(d64, hn::InterleaveUpper(d, c, e));  // c2 e2 c3 e3
+  out[0] = hn::BitCast(d, hn::InterleaveLower(d64, ab_low, ce_low));
+  out[1] = hn::BitCast(d, hn::InterleaveUpper(d64, ab_low, ce_low));
+  out[2] = hn::BitCast(d, hn::InterleaveLower(d64, ab_high, ce_high));
+  out[3] = hn::BitCast(d, hn::InterleaveUpper(d64, ab_high, ce_high));
 #endif
 }
 

@@ -126,16 +126,6 @@ HWY_INLINE void light_sum_vectors(const LightingConstants& lighting, const Const
   }
 }
 
-// light_sum_vectors of one vector of lanes.
-HWY_INLINE void light_sum(const LightingConstants& lighting, const ConstantSide& side,
-                          const Vec3Lanes& point, const Vec3Lanes& normal,
-                          const Vec3Lanes& to_viewer, LaneVec sum[3]) {
-  const Vec3Lanes points[1] = {point}, normals[1] = {normal}, viewers[1] = {to_viewer};
-  LaneVec sums[1][3];
-  light_sum_vectors<1>(lighting, side, points, normals, viewers, sums);
-  for (int c = 0; c < 3; ++c) sum[c] = sums[0][c];
-}
-
 }  // namespace softgl::shade::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
