@@ -7,6 +7,7 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include <cstdint>
 #include <cstring>
 
 #include "shade/lighting_lanes-inl.hpp"
@@ -27,6 +28,22 @@ constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
 // The interleaved results are copied into glm vectors byte for byte.
 static_assert(sizeof(glm::vec4) == 4 * sizeof(float) && sizeof(glm::vec3) == 3 * sizeof(float));
 
+// Asks for the cache lines kPrefetchDistance bytes past the `count` floats at `p`, which a
+// packed attribute array's loads reach a few vectors later. The hardware's own prefetch
+// falls behind these streams (tiny_1m Gouraud, 1920x1080, fastest of 10 frames, 3
+// interleaved runs: 1 thread 40.0-40.3 -> 37.8-38.4 ms, 2 threads 20.3-20.4 -> 19.2-19.3;
+// 2048 and 4096 bytes ahead measured the same as 1024). A prefetch past the array's end is
+// harmless: it is a hint and never faults (the address is made as an integer: a pointer
+// past the array's end may not be formed).
+constexpr std::size_t kPrefetchDistance = 1024;
+
+HWY_INLINE void prefetch_ahead(const float* p, std::size_t count) {
+  const std::uintptr_t ahead = reinterpret_cast<std::uintptr_t>(p) + kPrefetchDistance;
+  for (std::size_t b = 0; b < count * sizeof(float); b += 64) {
+    __builtin_prefetch(reinterpret_cast<const void*>(ahead + b));
+  }
+}
+
 // Components of `array` for vertices first..first+n-1, one vector per component; lanes past
 // n, and every lane of an empty array, take `fallback` (GL's current value).
 HWY_INLINE void gather(const AttributeArray& array, const glm::vec4& fallback, std::size_t first,
@@ -45,11 +62,13 @@ HWY_INLINE void gather(const AttributeArray& array, const glm::vec4& fallback, s
       (array.stride == 0 || array.stride == packed)) {
     const float* p = array.data + first * static_cast<std::size_t>(array.size);
     if (array.size == 3) {
+      prefetch_ahead(p, 3 * lanes_total);
       hn::LoadInterleaved3(df, p, out[0], out[1], out[2]);
       out[3] = hn::Set(df, 1.0f);  // fetch's w of a 3-component attribute
       return;
     }
     if (array.size == 4) {
+      prefetch_ahead(p, 4 * lanes_total);
       hn::LoadInterleaved4(df, p, out[0], out[1], out[2], out[3]);
       return;
     }
