@@ -53,14 +53,62 @@ HWY_INLINE Vec3Lanes to_viewer_lanes(const LightingConstants& lighting, const Ve
   return normalize_or_zero(scale3(point, hn::Set(df, -1.0f)));
 }
 
+// n where the exponent is a whole number n in [1, 128] (glMaterial's range), else 0.
+inline unsigned integral_exponent(float shininess) {
+  if (!(shininess >= 1.0f && shininess <= 128.0f)) return 0;
+  const auto n = static_cast<unsigned>(shininess);
+  return static_cast<float>(n) == shininess ? n : 0;
+}
+
+// base[j]^n for n >= 1 by binary powering from the lowest bit, the K chains side by side.
+template <std::size_t K>
+HWY_INLINE void integral_powers(const LaneVec (&base)[K], unsigned n, LaneVec (&out)[K]) {
+  LaneVec square[K];
+  for (std::size_t j = 0; j < K; ++j) {
+    square[j] = base[j];
+    out[j] = hn::Set(LaneTag(), 1.0f);  // 1 x is x exactly
+  }
+  for (;;) {
+    if ((n & 1u) != 0) {
+      for (std::size_t j = 0; j < K; ++j) out[j] = hn::Mul(out[j], square[j]);
+    }
+    n >>= 1;
+    if (n == 0) return;
+    for (std::size_t j = 0; j < K; ++j) square[j] = hn::Mul(square[j], square[j]);
+  }
+}
+
+// cosine[j]^shininess for cosines in [0, 1], pow(0, 0) = 1: a whole exponent (the usual
+// material; glMaterial takes [0, 128]) by squares, any other by exp(n log(cosine)) of
+// Highway's math library. Both are within a few float ulps of std::pow (the scalar path's);
+// the squares cost 5 to 13 multiplications where Exp and Log cost about 9 ns a vector here
+// (sphere_6k Phong, one thread: 7.0-7.2 -> 6.1-6.4 ms; tiny_1m Gouraud 37.4-37.7 -> 34.3-35.1).
+template <std::size_t K>
+HWY_INLINE void highlights(float shininess, const LaneVec (&cosine)[K], LaneVec (&out)[K]) {
+  const LaneTag df;
+  const LaneVec zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  if (const unsigned n = integral_exponent(shininess); n != 0) {
+    integral_powers<K>(cosine, n, out);
+    return;
+  }
+  for (std::size_t j = 0; j < K; ++j) {
+    out[j] = one;
+    if (shininess == 0.0f) continue;
+    const auto lit = cosine[j] > zero;
+    const LaneVec exponent =
+        hn::Max(hn::Mul(hn::Set(df, shininess), hn::Log(df, hn::IfThenElse(lit, cosine[j], one))),
+                hn::Set(df, -87.0f));  // below that the highlight is 0 in any colour
+    out[j] = hn::IfThenElseZero(lit, hn::Exp(df, exponent));
+  }
+}
+
 // The unclamped red, green and blue of the lit colour of `side` at eye-space `point` with
 // unit `normal` (already facing the side lit), the viewer direction from to_viewer_lanes;
-// alpha is side.alpha. Highlights use exp(n log(N.H)) of Highway's math library instead of
-// std::pow: within a few float ulps of it. K vectors of lanes at a time, each step for all K
-// before the next: one vector's steps form a chain of dependent square roots, divisions,
-// Log and Exp that leaves the core's units mostly idle, and K independent chains fill them
-// (the per-pixel Phong loop lights several queued vectors at once). Each lane's arithmetic
-// is the same whatever K.
+// alpha is side.alpha; highlights as `highlights` makes them. K vectors of lanes at a time, each
+// step for all K before the next: one vector's steps form a chain of dependent square roots,
+// divisions, Log and Exp that leaves the core's units mostly idle, and K independent chains fill
+// them (the per-pixel Phong loop lights several queued vectors at once). Each lane's arithmetic is
+// the same whatever K.
 template <std::size_t K>
 HWY_INLINE void light_sum_vectors(const LightingConstants& lighting, const ConstantSide& side,
                                   const Vec3Lanes (&point)[K], const Vec3Lanes (&normal)[K],
@@ -103,15 +151,8 @@ HWY_INLINE void light_sum_vectors(const LightingConstants& lighting, const Const
       cosine[j] = hn::Max(dot3(normal[j], half_vector), zero);
     }
     LaneVec highlight[K];
+    highlights<K>(side.shininess, cosine, highlight);
     for (std::size_t j = 0; j < K; ++j) {
-      highlight[j] = one;
-      if (side.shininess != 0.0f) {
-        const auto lit = cosine[j] > zero;
-        const LaneVec exponent = hn::Max(
-            hn::Mul(hn::Set(df, side.shininess), hn::Log(df, hn::IfThenElse(lit, cosine[j], one))),
-            hn::Set(df, -87.0f));  // below that the highlight is 0 in any colour
-        highlight[j] = hn::IfThenElseZero(lit, hn::Exp(df, exponent));
-      }
       highlight[j] = hn::IfThenElseZero(n_dot_l[j] > zero, highlight[j]);
     }
     for (std::size_t j = 0; j < K; ++j) {

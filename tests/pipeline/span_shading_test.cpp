@@ -44,7 +44,10 @@ Scene random_lit_scene(std::uint32_t seed, ShadingModel shading) {
   light.local_viewer = seed % 2 == 0;
   light.two_sided = seed % 3 == 1;
   light.front.specular = glm::vec4(0.9f, 0.8f, 0.7f, 1.0f);
-  light.front.shininess = seed % 7 == 0 ? 0.0f : 1.0f + 127.0f * unit(rng);
+  // Zero, a whole number (powering by squares in the lanes) or any other value (exp and log).
+  light.front.shininess = seed % 7 == 0   ? 0.0f
+                          : seed % 2 == 0 ? static_cast<float>(1 + rng() % 128)
+                                          : 1.0f + 127.0f * unit(rng);
   light.back.diffuse = glm::vec4(0.2f, 0.7f, 0.3f, 0.6f);
   light.back.specular = glm::vec4(0.5f);
   light.back.shininess = 12.0f;

@@ -119,7 +119,11 @@ void make_lighting(std::mt19937& rng, LightingState& light) {
     m->diffuse = glm::vec4(uniform(rng, 0, 1), uniform(rng, 0, 1), 0.5f, uniform(rng, 0, 1));
     m->specular = glm::vec4(uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0, 1), 1.0f);
     m->emission = glm::vec4(0.05f, 0.0f, uniform(rng, 0, 0.1f), 1.0f);
-    m->shininess = rng() % 5 == 0 ? 0.0f : uniform(rng, 1.0f, 128.0f);
+    // Zero, a whole number (the lanes' powering by squares) or any other value (exp and log).
+    const unsigned kind = rng() % 5;
+    m->shininess = kind == 0   ? 0.0f
+                   : kind <= 2 ? static_cast<float>(1 + rng() % 128)
+                               : uniform(rng, 1.0f, 128.0f);
   }
   light.local_viewer = rng() % 2 != 0;
   light.two_sided = rng() % 2 != 0;
