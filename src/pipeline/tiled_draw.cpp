@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -313,13 +314,32 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           bins.add(chunk, tiles_of_bounds(grid, (*chunk_records)[record].bounds),
                    kRecordBit | record);
         } else if (lanes.outcome[j] == TinyOutcome::Fragments) {
-          for (int s = 0; s < kMaxPreparedFragments; ++s) {
-            if ((lanes.covered[j] >> s) & 1u) bin_fragment(lanes.fragment[s][j]);
+          for (unsigned left = lanes.covered[j]; left != 0; left &= left - 1) {
+            bin_fragment(lanes.fragment[std::countr_zero(left)][j]);
           }
           // A Phong draw's fragments all come from the lanes: their values in the same order.
           if (chunk_phong != nullptr) keep_phong_values(lanes, j, *chunk_phong);
         }
         return lanes.outcome[j] != TinyOutcome::Scalar;
+      };
+      // body(j) for the primitives j of the batch of n that are left to bin or draw, in order:
+      // every one, or, where the lanes settled the batch (`settled`), those they did not finish.
+      // A culled triangle or one covering no centre (three in four of tiny_1m's) costs no
+      // branch on its outcome, which no predictor foresees. Stops where body returns false.
+      const auto for_each_left = [&](bool settled, std::size_t n, const auto& body) {
+        if (!settled) {
+          for (std::size_t j = 0; j < n; ++j) {
+            if (!body(j)) return;
+          }
+          return;
+        }
+        std::uint32_t left = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+          left |= std::uint32_t{lanes.outcome[j] != TinyOutcome::Finished} << j;
+        }
+        for (; left != 0; left &= left - 1) {
+          if (!body(static_cast<std::size_t>(std::countr_zero(left)))) return;
+        }
       };
       // Bins what prepare_triangle made of a triangle; false: it needs the general path.
       const auto bin_prepared = [&](Preparation p, const PreparedTriangle& record) {
@@ -356,17 +376,16 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
               for (std::size_t j = 0; j < n; ++j) corners.set(j, triangle_at(j));
               settle_in_lanes(batch, n);
             }
-            for (std::size_t j = 0; j < n; ++j) {
-              if (tiny_lanes && bin_settled(j)) continue;
+            for_each_left(tiny_lanes, n, [&](std::size_t j) {
+              if (tiny_lanes && bin_settled(j)) return true;
               const assembly::Primitive triangle = triangle_at(j);
               make_room(1);
               PreparedTriangle& record = (*chunk_records)[prepared];
               const Preparation p = prepare_triangle(counting, {}, batch, triangle, record, &tiny);
-              if (!bin_prepared(p, record)) {
-                needs_clipping.store(true);
-                break;
-              }
-            }
+              if (bin_prepared(p, record)) return true;
+              needs_clipping.store(true);
+              return false;
+            });
           }
           b0 = b1;
         }
@@ -404,26 +423,28 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           for (std::size_t j = 0; j < n; ++j) scalar += lanes.outcome[j] == TinyOutcome::Scalar;
           if (2 * scalar > n) lanes_resume = i0 + kSkipLanesAfterScalarBatch;
         }
-        for (std::size_t i = i0; i < i0 + n; ++i) {
-          if (in_lanes && bin_settled(i - i0)) continue;
-          const assembly::Primitive& primitive = batch[i - i0];
+        for_each_left(in_lanes, n, [&](std::size_t j) {
+          if (in_lanes && bin_settled(j)) return true;
+          const std::size_t i = i0 + j;
+          const assembly::Primitive& primitive = batch[j];
           if (chunk_records != nullptr && primitive.count == 3) {
             make_room(1);
             PreparedTriangle& record = (*chunk_records)[prepared];
             const Preparation p =
                 prepare_triangle(counting, vertices, codes, primitive, record, &tiny);
-            if (p == Preparation::Finished) continue;
-            if (bin_prepared(p, record)) continue;
+            if (p == Preparation::Finished) return true;
+            if (bin_prepared(p, record)) return true;
           }
           const TileRange r = tiles_of(ctx, grid, codes, primitive);
-          if (r.skipped) continue;
+          if (r.skipped) return true;
           if (r.rejected) {
             ++chunk_stats[chunk].primitives_trivially_rejected;  // as the serial loop counts it
-            continue;
+            return true;
           }
           owner[i] = static_cast<std::uint32_t>(r.ty0 * grid.columns + r.tx0);
           bins.add(chunk, r, static_cast<std::uint32_t>(i));
-        }
+          return true;
+        });
       }
     }
   });
