@@ -52,11 +52,18 @@ struct VertexCodes {
   Outcode view_volume = 0;  // against -w <= x, y, z <= w: trivial reject
   Outcode guard_band = 0;   // against the guard band in x/y: trivial accept
   UserOutcode user = 0;     // against the enabled glClipPlane planes: both
-  bool valid = true;        // every clip coordinate finite
+  // Two flags in the fourth byte, bits 0 and 1 (the x86-64 and AArch64 ABIs allocate
+  // bit-fields from the lowest bit; tests/clip/outcode_test.cpp checks): the SIMD loops write
+  // and read a vertex's codes as one 32-bit word (vertex_lanes.cpp, tiny_triangles.cpp).
+  bool valid : 1 = true;  // every clip coordinate finite
   // The draw's window vertex of this vertex was made (pipeline::DrawContext::window_vertices):
   // it is inside the guard band, in front of the eye (w > 0) and within the setup's range.
-  bool windowed = false;
+  bool windowed : 1 = false;
 };
+static_assert(sizeof(VertexCodes) == 4, "a vertex's codes in one 32-bit word");
+// VertexCodes' word: view volume in bits 0-7, guard band 8-15, user planes 16-23, then the
+// flags.
+inline constexpr std::uint32_t kCodesValidBit = 1u << 24, kCodesWindowedBit = 1u << 25;
 
 // What the clipper did, for the text's point that intersections are the cost to keep low
 // (slide 6). Each call of the two clippers below (on a polygon of 3 or more vertices) adds 1

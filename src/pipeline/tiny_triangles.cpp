@@ -30,11 +30,9 @@ static_assert(sizeof(WindowVertex) % sizeof(float) == 0 && offsetof(WindowVertex
               offsetof(WindowVertex, front_color) % sizeof(float) == 0 &&
               offsetof(WindowVertex, eye_position) % sizeof(float) == 0 &&
               offsetof(WindowVertex, eye_normal) % sizeof(float) == 0);
-// A vertex's codes as two 32-bit words read from its first and second byte: (view volume,
-// guard band, user, valid) and (guard band, user, valid, windowed).
-static_assert(sizeof(VertexCodes) == 5 && offsetof(VertexCodes, view_volume) == 0 &&
-              offsetof(VertexCodes, guard_band) == 1 && offsetof(VertexCodes, user) == 2 &&
-              offsetof(VertexCodes, valid) == 3 && offsetof(VertexCodes, windowed) == 4);
+// A vertex's codes as one 32-bit word (clip.hpp): view volume, guard band, user, the flags.
+static_assert(sizeof(VertexCodes) == 4 && offsetof(VertexCodes, view_volume) == 0 &&
+              offsetof(VertexCodes, guard_band) == 1 && offsetof(VertexCodes, user) == 2);
 // The snapped coordinates of a triangle the lanes settle lie within this many subpixels of
 // each other (8 pixels): every edge value of its candidates is then below 2^23 in magnitude,
 // exact in 32-bit lanes. Wider triangles are left to prepare_triangle.
@@ -92,7 +90,7 @@ HWY_INLINE FloatVec join_as_float(const DoubleVec parts[kParts]) {
 struct Corner {
   FloatVec x, y, z, inv_w, color[4];
   FloatVec eye[6];  // Phong: the eye position and normal (the window vertex's copies)
-  Int32Vec codes, codes_from_guard;  // the two words of tiny_layout
+  Int32Vec codes;   // the vertex's VertexCodes word
   Int32Vec snapped_x, snapped_y;
 };
 
@@ -177,10 +175,7 @@ HWY_INLINE Corner gather_corner(const WindowVertex* window, const VertexCodes* c
   c.y = position[1];
   c.z = position[2];
   c.inv_w = position[3];
-  const auto* code_bytes = reinterpret_cast<const std::int32_t*>(codes);
-  const Int32Vec offsets = hn::Mul(vertex, hn::Set(di, static_cast<int>(sizeof(VertexCodes))));
-  c.codes = hn::GatherOffset(di, code_bytes, offsets);
-  c.codes_from_guard = hn::GatherOffset(di, code_bytes, hn::Add(offsets, hn::Set(di, 1)));
+  c.codes = hn::GatherIndex(di, reinterpret_cast<const std::int32_t*>(codes), vertex);
   c.snapped_x = snap(c.x);
   c.snapped_y = snap(c.y);
   return c;
@@ -401,12 +396,11 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     // scalar path's (rejection, clipping, an unplaceable corner).
     const Int32Vec all = hn::And(hn::And(v[0].codes, v[1].codes), v[2].codes);
     const Int32Vec any = hn::Or(hn::Or(v[0].codes, v[1].codes), v[2].codes);
-    const Int32Vec all_from_guard =
-        hn::And(hn::And(v[0].codes_from_guard, v[1].codes_from_guard), v[2].codes_from_guard);
+    constexpr auto kFlags =
+        static_cast<std::int32_t>(clip::kCodesValidBit | clip::kCodesWindowedBit);
     const Int32Mask accepted = hn::And(
-        hn::And(live, hn::Eq(hn::And(all, hn::Set(di, 0x010000FF)), hn::Set(di, 0x01000000))),
-        hn::And(hn::Eq(hn::And(any, hn::Set(di, 0x00FFFF00)), zero),
-                hn::Ne(hn::And(all_from_guard, hn::Set(di, 0x01000000)), zero)));
+        hn::And(live, hn::Eq(hn::And(all, hn::Set(di, kFlags | 0xFF)), hn::Set(di, kFlags))),
+        hn::Eq(hn::And(any, hn::Set(di, 0x00FFFF00)), zero));
 
     // Facing from cull::twice_signed_area in double, its sign as -1, 0 or 1.
     DoubleVec sign_parts[kParts];

@@ -177,21 +177,22 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
   const FloatMask windowed =
       hn::And(hn::And(valid, placed), hn::RebindMask(df, hn::Eq(guard, hn::Zero(di))));
 
-  // Each vertex's codes as one 32-bit word in VertexCodes' byte order (view volume, guard
-  // band, user planes, valid; `windowed` its fifth byte), and its window x, y, z and 1 / w
-  // interleaved: a few whole copies a vertex instead of a scalar store a field.
+  // Each vertex's codes as one 32-bit word in VertexCodes' layout (view volume, guard band,
+  // user planes, the flags: clip.hpp), and its window x, y, z and 1 / w interleaved: a few
+  // whole copies a vertex instead of a scalar store a field.
   static_assert(offsetof(clip::VertexCodes, view_volume) == 0 &&
                 offsetof(clip::VertexCodes, guard_band) == 1 &&
-                offsetof(clip::VertexCodes, user) == 2 && offsetof(clip::VertexCodes, valid) == 3 &&
-                offsetof(clip::VertexCodes, windowed) == 4 && sizeof(bool) == 1);
+                offsetof(clip::VertexCodes, user) == 2 && sizeof(clip::VertexCodes) == 4);
   static_assert(offsetof(WindowVertex, z) == 8 && offsetof(WindowVertex, inv_w) == 12);
-  const Int32Vec packed_codes =
-      hn::Or(hn::Or(view, hn::ShiftLeft<8>(guard)),
-             hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Set(di, 1 << 24)));
-  HWY_ALIGN std::int32_t code_words[kMaxLanes], windowed_lanes[kMaxLanes];
+  const Int32Vec flags =
+      hn::Or(hn::IfThenElseZero(hn::RebindMask(di, valid),
+                                hn::Set(di, static_cast<std::int32_t>(clip::kCodesValidBit))),
+             hn::IfThenElseZero(hn::RebindMask(di, windowed),
+                                hn::Set(di, static_cast<std::int32_t>(clip::kCodesWindowedBit))));
+  const Int32Vec packed_codes = hn::Or(hn::Or(view, hn::ShiftLeft<8>(guard)), flags);
+  HWY_ALIGN std::int32_t code_words[kMaxLanes];
   HWY_ALIGN float window_xyzw[4 * kMaxLanes];
   hn::Store(packed_codes, di, code_words);
-  hn::Store(hn::IfThenElseZero(hn::RebindMask(di, windowed), hn::Set(di, 1)), di, windowed_lanes);
   hn::StoreInterleaved4(x, y, z, inv_w, df, window_xyzw);
   // Read once: the byte stores below may alias anything, so the compiler would reload these
   // every vertex.
@@ -201,7 +202,6 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
   for (std::size_t i = 0; i < n; ++i) {
     clip::VertexCodes& code = codes[i];
     std::memcpy(static_cast<void*>(&code), code_words + i, 4);
-    code.windowed = windowed_lanes[i] != 0;
     if (user_planes) {
       glm::vec4 c;
       std::memcpy(static_cast<void*>(&c), v.clip + 4 * i, sizeof(c));

@@ -2,6 +2,9 @@
 // -w <= x, y, z <= w.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
+
 #include "clip/clip.hpp"
 
 namespace softgl::clip {
@@ -54,6 +57,33 @@ TEST(Outcode, GuardBandWidensOnlyXAndY) {
   EXPECT_EQ(compute_outcode({2.5f, 3.5f, 0.0f, 1.0f}, guard), kRight | kTop);
   EXPECT_EQ(compute_outcode({0.0f, 0.0f, 1.5f, 1.0f}, guard), kFar);  // z keeps the real planes
   EXPECT_EQ(compute_outcode(p, ClipPlanes{}), compute_outcode(p));
+}
+
+// The SIMD loops write and read a vertex's codes as one 32-bit word (clip.hpp): the bytes
+// in field order, then valid at bit 24 and windowed at bit 25.
+TEST(Outcode, VertexCodesAreOneWordWithTheFlagsInTheFourthByte) {
+  const auto word_of = [](const VertexCodes& c) {
+    std::uint32_t word = 0;
+    std::memcpy(&word, &c, sizeof word);
+    return word;
+  };
+  VertexCodes c;
+  c.view_volume = 0x12;
+  c.guard_band = 0x34;
+  c.user = 0x56;
+  EXPECT_EQ(word_of(c), 0x00563412u | kCodesValidBit);  // valid by default, not windowed
+  c.windowed = true;
+  EXPECT_EQ(word_of(c), 0x00563412u | kCodesValidBit | kCodesWindowedBit);
+  c.valid = false;
+  EXPECT_EQ(word_of(c), 0x00563412u | kCodesWindowedBit);
+  VertexCodes from_word;
+  const std::uint32_t word = 0x00ABCDEFu | kCodesValidBit;
+  std::memcpy(static_cast<void*>(&from_word), &word, sizeof word);
+  EXPECT_EQ(from_word.view_volume, 0xEF);
+  EXPECT_EQ(from_word.guard_band, 0xCD);
+  EXPECT_EQ(from_word.user, 0xAB);
+  EXPECT_TRUE(from_word.valid);
+  EXPECT_FALSE(from_word.windowed);
 }
 
 }  // namespace

@@ -328,7 +328,14 @@ Scene tiny_lanes_scene(std::uint32_t seed, int width, int height) {
     const glm::vec3 corners[3] = {a, a + u, a + v};
     const bool flip = chance(0.5f);
     for (int k = 0; k < 3; ++k) {
-      s.vertices.positions.emplace_back(corners[flip ? 2 - k : k], 1.0f);
+      // Now and then a corner at the eye, w = 0: clip (0, 0, 0, 0) has every outcode 0 but no
+      // window position (VertexCodes::windowed), so its triangle is dropped; the lanes must
+      // not read the window vertex it does not have.
+      if (chance(0.01f)) {
+        s.vertices.positions.emplace_back(0.0f);
+      } else {
+        s.vertices.positions.emplace_back(corners[flip ? 2 - k : k], 1.0f);
+      }
       s.vertices.colors.emplace_back(unit(rng), unit(rng), unit(rng), unit(rng));
       s.vertices.normals.push_back(glm::normalize(glm::vec3(spot(rng), spot(rng), 1.0f)));
       s.texcoords.emplace_back(0.0f, 0.0f);
