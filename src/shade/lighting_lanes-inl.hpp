@@ -81,8 +81,9 @@ HWY_INLINE void integral_powers(const LaneVec (&base)[K], unsigned n, LaneVec (&
 // cosine[j]^shininess for cosines in [0, 1], pow(0, 0) = 1: a whole exponent (the usual
 // material; glMaterial takes [0, 128]) by squares, any other by exp(n log(cosine)) of
 // Highway's math library. Both are within a few float ulps of std::pow (the scalar path's);
-// the squares cost 5 to 13 multiplications where Exp and Log cost about 9 ns a vector here
-// (sphere_6k Phong, one thread: 7.0-7.2 -> 6.1-6.4 ms; tiny_1m Gouraud 37.4-37.7 -> 34.3-35.1).
+// the squares cost at most 13 multiplications (n = 127) where Exp and Log cost about 9 ns a
+// vector here (sphere_6k Phong, one thread: 7.0-7.2 -> 6.1-6.4 ms; tiny_1m Gouraud
+// 37.4-37.7 -> 34.3-35.1).
 template <std::size_t K>
 HWY_INLINE void highlights(float shininess, const LaneVec (&cosine)[K], LaneVec (&out)[K]) {
   const LaneTag df;
