@@ -2,6 +2,7 @@
 // Clipping in homogeneous clip space against -w <= x, y, z <= w (course text slides 5-9:
 // Cohen-Sutherland outcodes and its four cases; Sutherland-Hodgman for polygons).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <span>
@@ -60,7 +61,9 @@ struct VertexCodes {
   // it is inside the guard band, in front of the eye (w > 0) and within the setup's range.
   bool windowed : 1 = false;
 };
-static_assert(sizeof(VertexCodes) == 4, "a vertex's codes in one 32-bit word");
+static_assert(sizeof(VertexCodes) == 4 && offsetof(VertexCodes, view_volume) == 0 &&
+                  offsetof(VertexCodes, guard_band) == 1 && offsetof(VertexCodes, user) == 2,
+              "a vertex's codes in one 32-bit word");
 // VertexCodes' word: view volume in bits 0-7, guard band 8-15, user planes 16-23, then the
 // flags.
 inline constexpr std::uint32_t kCodesValidBit = 1u << 24, kCodesWindowedBit = 1u << 25;

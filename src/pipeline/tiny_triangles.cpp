@@ -30,9 +30,6 @@ static_assert(sizeof(WindowVertex) % sizeof(float) == 0 && offsetof(WindowVertex
               offsetof(WindowVertex, front_color) % sizeof(float) == 0 &&
               offsetof(WindowVertex, eye_position) % sizeof(float) == 0 &&
               offsetof(WindowVertex, eye_normal) % sizeof(float) == 0);
-// A vertex's codes as one 32-bit word (clip.hpp): view volume, guard band, user, the flags.
-static_assert(sizeof(VertexCodes) == 4 && offsetof(VertexCodes, view_volume) == 0 &&
-              offsetof(VertexCodes, guard_band) == 1 && offsetof(VertexCodes, user) == 2);
 // The snapped coordinates of a triangle the lanes settle lie within this many subpixels of
 // each other (8 pixels): every edge value of its candidates is then below 2^23 in magnitude,
 // exact in 32-bit lanes. Wider triangles are left to prepare_triangle.

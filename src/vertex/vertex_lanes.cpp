@@ -180,9 +180,6 @@ HWY_INLINE void screen_lanes(const ScreenOutputs& screen, const FloatVec clip[4]
   // Each vertex's codes as one 32-bit word in VertexCodes' layout (view volume, guard band,
   // user planes, the flags: clip.hpp), and its window x, y, z and 1 / w interleaved: a few
   // whole copies a vertex instead of a scalar store a field.
-  static_assert(offsetof(clip::VertexCodes, view_volume) == 0 &&
-                offsetof(clip::VertexCodes, guard_band) == 1 &&
-                offsetof(clip::VertexCodes, user) == 2 && sizeof(clip::VertexCodes) == 4);
   static_assert(offsetof(WindowVertex, z) == 8 && offsetof(WindowVertex, inv_w) == 12);
   const Int32Vec flags =
       hn::Or(hn::IfThenElseZero(hn::RebindMask(di, valid),
