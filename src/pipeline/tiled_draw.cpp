@@ -9,22 +9,11 @@
 
 #include "pipeline/tiny_triangles.hpp"
 
-#include "softgl/pipeline.hpp"
-
-#if !SOFTGL_PARALLEL_STD_THREAD
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-#endif
-
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <chrono>
 #include <cmath>
-#include <map>
-#include <memory>
-#include <mutex>
-#include <thread>
 #include <vector>
 
 namespace softgl::pipeline {
@@ -37,22 +26,6 @@ namespace {
 constexpr std::uint32_t kRecordBit = 0x80000000u;
 constexpr std::uint32_t kFragmentBit = 0x40000000u;
 static_assert(kMaxTiledPrimitives <= kFragmentBit);
-
-#if !SOFTGL_PARALLEL_STD_THREAD
-// One arena per thread count, made once: creating worker threads per draw would cost more
-// than small draws take.
-tbb::task_arena& arena_for(int threads) {
-  static std::mutex mutex;
-  static std::map<int, std::unique_ptr<tbb::task_arena>> arenas;
-  // More threads than the machine has only oversubscribes it (and oneTBB would refuse the
-  // workers): the arena is capped at the hardware threads. The picture does not change.
-  threads = std::min(threads, hardware_thread_count());
-  const std::lock_guard lock(mutex);
-  auto& arena = arenas[threads];
-  if (!arena) arena = std::make_unique<tbb::task_arena>(threads);
-  return *arena;
-}
-#endif
 
 TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid, std::span<const VertexCodes> codes,
                    const assembly::Primitive& p) {
@@ -153,6 +126,47 @@ class ThreadScratch {
       });
 }
 
+// Pass 2's tiles in a list a thread (parallel_for_lists): runs of consecutive tiles (bands of
+// rows) of about equal cost, so that a scene drawn again gives each thread the same tiles,
+// whose pixels (and the records of the triangles in them) stay in its caches, and the
+// threads seldom take another's tile. A tile's cost is its time in the previous draw over
+// the same grid (`times`), else its bin entries and a clear.
+void tiles_in_runs(const TileBins& bins, std::span<const float> times, int threads,
+                   WorkLists& out) {
+  const std::size_t tiles = bins.tiles();
+  thread_local std::vector<double> kept_costs;
+  std::vector<double>& costs = kept_costs;
+  costs.resize(tiles);
+  double total = 0.0;
+  for (std::size_t tile = 0; tile < tiles; ++tile) {
+    double cost = 0.0;
+    if (times.size() == tiles) {
+      cost = times[tile];
+    } else {  // a clear costs about as much as drawing some 32 small triangles
+      cost = 32.0;
+      for (std::size_t chunk = 0; chunk < bins.chunks(); ++chunk) {
+        cost += static_cast<double>(bins.bin(chunk, tile).size());
+      }
+    }
+    costs[tile] = cost;
+    total += cost;
+  }
+  out.items.resize(tiles);
+  out.starts.assign(static_cast<std::size_t>(threads) + 1, 0);
+  double sum = 0.0;
+  int run = 1;  // run k starts past the tile where the sum reaches k / threads of the total
+  for (std::size_t tile = 0; tile < tiles; ++tile) {
+    out.items[tile] = static_cast<std::uint32_t>(tile);
+    sum += costs[tile];
+    while (run < threads && sum >= total * run / threads) {
+      out.starts[static_cast<std::size_t>(run++)] = static_cast<std::uint32_t>(tile + 1);
+    }
+  }
+  for (; run <= threads; ++run) {
+    out.starts[static_cast<std::size_t>(run)] = static_cast<std::uint32_t>(tiles);
+  }
+}
+
 void dispatch(DrawContext& ctx, std::span<const ClipVertex> vertices,
               std::span<const VertexCodes> codes, const assembly::Primitive& p) {
   switch (p.count) {
@@ -167,42 +181,6 @@ void dispatch(DrawContext& ctx, std::span<const ClipVertex> vertices,
       break;
   }
 }
-
-}  // namespace
-
-void parallel_for_range(std::size_t count, std::size_t grain, int threads,
-                        const std::function<void(std::size_t, std::size_t)>& body) {
-  if (threads <= 1 || count <= grain) {
-    body(0, count);
-    return;
-  }
-#if SOFTGL_PARALLEL_STD_THREAD
-  // The ThreadSanitizer build (make test-tsan): Debian's oneTBB is not instrumented, so TSan
-  // cannot see the happens-before edges of its task handoff and reports races inside TBB.
-  // std::thread start and join are edges TSan knows; the ranges are the same grain-sized
-  // blocks, claimed from an atomic counter, so the work each call does is the same (the
-  // picture never depends on which thread drew a block).
-  grain = std::max<std::size_t>(grain, 1);
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t begin; (begin = next.fetch_add(grain)) < count;) {
-      body(begin, std::min(count, begin + grain));
-    }
-  };
-  std::vector<std::thread> workers;
-  const int extra = std::min(threads, hardware_thread_count()) - 1;
-  for (int k = 0; k < extra; ++k) workers.emplace_back(work);
-  work();
-  for (std::thread& worker : workers) worker.join();
-#else
-  arena_for(threads).execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, grain),
-                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
-  });
-#endif
-}
-
-namespace {
 
 // The separate triangles pass 1 makes the vertices of at a time (SeparateTriangles): 3072
 // window vertices and codes, about 210 KB, stay in the 512 KB L2 from their making to their
@@ -482,59 +460,69 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   } else {
     ctx.target.resolve_pending_clear();
   }
-  parallel_for_range(tiles, 1, threads, [&](std::size_t first, std::size_t last) {
+  thread_local WorkLists kept_tile_lists;
+  WorkLists& tile_lists = kept_tile_lists;
+  // Each tile's time in this draw, for the next one's runs (kept by the calling thread; the
+  // tiles' threads write their own tiles').
+  thread_local std::vector<float> kept_tile_times;
+  std::vector<float>& tile_times = kept_tile_times;
+  tiles_in_runs(bins, tile_times, pass_threads(threads), tile_lists);
+  tile_times.resize(tiles);
+  parallel_for_lists(tile_lists, threads, [&](std::size_t tile) {
+    const auto started = std::chrono::steady_clock::now();
     DrawStats not_counted;
-    for (std::size_t tile = first; tile < last; ++tile) {
-      DrawContext t(ctx.state, ctx.target, tile_stats[tile]);
-      const ThreadScratch scratch(t);
-      static_cast<DrawConstants&>(t) = ctx;  // everything the draw decided, then the tile
-      t.tile_rect = grid.tile(static_cast<int>(tile));
-      // The colour of the clear, and the depth where a primitive may need it, in one pass.
-      PendingClear tile_clear = clear;
-      const bool touched = bins.touched(tile);
-      if (touched && !depth_tiles.empty() && depth_tiles[tile] != 0) {
-        tile_clear.depth = true;
-        tile_clear.depth_value = depth_value;
-        depth_tiles[tile] = 0;
-      }
-      if (tile_clear.any()) ctx.target.apply_clear(tile_clear, t.tile_rect);
-      if (!touched) continue;  // nothing to draw; a pending depth stays pending
-      // Phong pixels are lit a vector at a time across the tile's triangles; whatever else
-      // writes the tile's colours flushes them first (DrawContext::phong_queue).
-      t.keep_phong_queue = true;
-      for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
-        const std::vector<std::uint32_t>& bin = bins.bin(chunk, tile);
-        for (std::size_t k = 0; k < bin.size(); ++k) {
-          const std::uint32_t entry = bin[k];
-          if (k + kPrefetchAhead < bin.size() && (bin[k + kPrefetchAhead] & kRecordBit)) {
-            prefetch_record(records[chunk][bin[k + kPrefetchAhead] & ~kRecordBit]);
-          }
-          if (entry & kRecordBit) {
-            draw_prepared_triangle(t, records[chunk][entry & ~kRecordBit]);
-            continue;
-          }
-          if (entry & kFragmentBit) {
-            // The run of fragment entries from here, in bin order.
-            std::size_t run = 1;
-            while (k + run < bin.size() && (bin[k + run] & kFragmentBit)) ++run;
-            const std::vector<PreparedFragment>& made = fragments[chunk];
-            if (phong_fragments) {  // queued with the records' Phong pixels, in bin order
-              draw_phong_fragment_run(t, bin.data() + k, run, made, phong_values[chunk]);
-            } else {
-              draw_prepared_fragments(t, run, [&](std::size_t j) -> const PreparedFragment& {
-                return made[bin[k + j] & ~kFragmentBit];
-              });
-            }
-            k += run - 1;
-            continue;
-          }
-          flush_phong_queue(t);  // the general path may write colours directly
-          t.primitive_stats = owner[entry] == tile ? &tile_stats[tile] : &not_counted;
-          dispatch(t, vertices, codes, source->at(entry));
-        }
-      }
-      flush_phong_queue(t);
+    DrawContext t(ctx.state, ctx.target, tile_stats[tile]);
+    const ThreadScratch scratch(t);
+    static_cast<DrawConstants&>(t) = ctx;  // everything the draw decided, then the tile
+    t.tile_rect = grid.tile(static_cast<int>(tile));
+    // The colour of the clear, and the depth where a primitive may need it, in one pass.
+    PendingClear tile_clear = clear;
+    const bool touched = bins.touched(tile);
+    if (touched && !depth_tiles.empty() && depth_tiles[tile] != 0) {
+      tile_clear.depth = true;
+      tile_clear.depth_value = depth_value;
+      depth_tiles[tile] = 0;
     }
+    if (tile_clear.any()) ctx.target.apply_clear(tile_clear, t.tile_rect);
+    if (!touched) return;  // nothing to draw; a pending depth stays pending
+    // Phong pixels are lit a vector at a time across the tile's triangles; whatever else
+    // writes the tile's colours flushes them first (DrawContext::phong_queue).
+    t.keep_phong_queue = true;
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+      const std::vector<std::uint32_t>& bin = bins.bin(chunk, tile);
+      for (std::size_t k = 0; k < bin.size(); ++k) {
+        const std::uint32_t entry = bin[k];
+        if (k + kPrefetchAhead < bin.size() && (bin[k + kPrefetchAhead] & kRecordBit)) {
+          prefetch_record(records[chunk][bin[k + kPrefetchAhead] & ~kRecordBit]);
+        }
+        if (entry & kRecordBit) {
+          draw_prepared_triangle(t, records[chunk][entry & ~kRecordBit]);
+          continue;
+        }
+        if (entry & kFragmentBit) {
+          // The run of fragment entries from here, in bin order.
+          std::size_t run = 1;
+          while (k + run < bin.size() && (bin[k + run] & kFragmentBit)) ++run;
+          const std::vector<PreparedFragment>& made = fragments[chunk];
+          if (phong_fragments) {  // queued with the records' Phong pixels, in bin order
+            draw_phong_fragment_run(t, bin.data() + k, run, made, phong_values[chunk]);
+          } else {
+            draw_prepared_fragments(t, run, [&](std::size_t j) -> const PreparedFragment& {
+              return made[bin[k + j] & ~kFragmentBit];
+            });
+          }
+          k += run - 1;
+          continue;
+        }
+        flush_phong_queue(t);  // the general path may write colours directly
+        t.primitive_stats = owner[entry] == tile ? &tile_stats[tile] : &not_counted;
+        dispatch(t, vertices, codes, source->at(entry));
+      }
+    }
+    flush_phong_queue(t);
+    tile_times[tile] =
+        std::chrono::duration<float, std::micro>(std::chrono::steady_clock::now() - started)
+            .count();
   });
 
   if (!depth_tiles.empty()) {
@@ -560,11 +548,3 @@ bool draw_separate_triangles_tiled(DrawContext& ctx, const SeparateTriangles& tr
 }
 
 }  // namespace softgl::pipeline
-
-namespace softgl {
-
-int hardware_thread_count() {
-  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
-}
-
-}  // namespace softgl

@@ -8,6 +8,7 @@
 #include "assembly/assembly.hpp"
 #include "pipeline/primitive_stages.hpp"
 #include "pipeline/tile_bins.hpp"
+#include "pipeline/work_lists.hpp"
 
 namespace softgl::pipeline {
 
@@ -43,9 +44,5 @@ struct SeparateTriangles {
 // one needs clipping: the caller then draws them the usual way.
 bool draw_separate_triangles_tiled(DrawContext& ctx, const SeparateTriangles& triangles,
                                    int threads);
-
-// Runs body(i) for i in [0, count) on up to `threads` threads (oneTBB), in chunks of `grain`.
-void parallel_for_range(std::size_t count, std::size_t grain, int threads,
-                        const std::function<void(std::size_t, std::size_t)>& body);
 
 }  // namespace softgl::pipeline
