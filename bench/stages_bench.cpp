@@ -120,6 +120,7 @@ void BM_BinTriangles(benchmark::State& s) {
   pipeline::TileBins bins;
   for (auto _ : s) {
     bins.reset(grid, chunks);
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) bins.clear_chunk(chunk, false);
     for (std::size_t i = 0; i < boxes.size(); ++i) {
       bins.add(i / pipeline::kChunkPrimitives, pipeline::tiles_of_bounds(grid, boxes[i]),
                static_cast<std::uint32_t>(i));

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "pipeline/work_lists.hpp"
 #include "softgl/rect.hpp"
 
 namespace softgl::pipeline {
@@ -60,13 +61,22 @@ inline TileRange tiles_of_bounds(const TileGrid& grid, const PixelRect& bounds) 
 
 class TileBins {
  public:
-  // Empties the bins of `chunks` chunks over `grid`; their memory is kept for the next draw.
+  // Bins for `chunks` chunks over `grid`, each to be emptied by clear_chunk before its
+  // entries are added; their memory is kept for the next draw.
   void reset(const TileGrid& grid, std::size_t chunks) {
     grid_ = grid;
     tiles_ = grid.count();
     chunks_ = chunks;
     if (bins_.size() < chunks * tiles_) bins_.resize(chunks * tiles_);
-    for (std::size_t b = 0; b < chunks * tiles_; ++b) bins_[b].clear();
+  }
+  // Empties the chunk's bins, on the thread that fills them; with `claim`, their lines first
+  // claimed for its writes (claim_lines: the last draw's tiles read them on any thread).
+  void clear_chunk(std::size_t chunk, bool claim) {
+    for (std::size_t tile = 0; tile < tiles_; ++tile) {
+      std::vector<std::uint32_t>& bin = bins_[chunk * tiles_ + tile];
+      if (claim) claim_lines(bin.data(), bin.size() * sizeof(std::uint32_t));
+      bin.clear();
+    }
   }
   // Appends `entry` to the chunk's bin of every tile of `r`. Calls for different chunks may
   // run at once; for one chunk, in draw order.

@@ -239,6 +239,13 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   const bool phong_fragments = tiny_lanes && ctx.state.shading == ShadingModel::Phong;
   if (phong_fragments && phong_values.size() < chunks) phong_values.resize(chunks);
   std::vector<DrawStats> chunk_stats(chunks);
+  // How many records each chunk prepared in the last draw, for claim_lines (kept by the
+  // calling thread; each chunk writes its own entry).
+  thread_local std::vector<std::uint32_t> kept_last_records;
+  std::vector<std::uint32_t>& last_records = kept_last_records;
+  if (prepare && last_records.size() < chunks) last_records.resize(chunks, 0);
+  // Two threads or more: a chunk's lines may have been read by another core.
+  const bool claim = pass_threads(threads) > 1;
   parallel_for_range(chunks, 1, threads, [&](std::size_t first, std::size_t last) {
     for (std::size_t chunk = first; chunk < last; ++chunk) {
       const std::size_t begin = chunk * kChunkPrimitives;
@@ -247,11 +254,36 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       static_cast<DrawConstants&>(counting) = ctx;
       std::vector<PreparedTriangle>* chunk_records = prepare ? &records[chunk] : nullptr;
       std::vector<PreparedFragment>* chunk_fragments = prepare ? &fragments[chunk] : nullptr;
-      if (chunk_fragments != nullptr) chunk_fragments->clear();  // its capacity kept
       std::vector<PhongFragmentValues>* chunk_phong =
           phong_fragments ? &phong_values[chunk] : nullptr;
-      if (chunk_phong != nullptr) chunk_phong->clear();
+      // What this chunk writes, emptied (their capacity kept), their lines claimed first
+      // where the last draw's pass 2 may have read them on another core (claim_lines).
+      bins.clear_chunk(chunk, claim);
+      if (chunk_fragments != nullptr) {
+        if (claim)
+          claim_lines(chunk_fragments->data(), chunk_fragments->size() * sizeof(PreparedFragment));
+        chunk_fragments->clear();
+      }
+      if (chunk_phong != nullptr) {
+        if (claim)
+          claim_lines(chunk_phong->data(), chunk_phong->size() * sizeof(PhongFragmentValues));
+        chunk_phong->clear();
+      }
       std::uint32_t prepared = 0;
+      if (claim && chunk_records != nullptr) {  // as many records as the last draw's
+        const std::size_t expected =
+            std::min<std::size_t>(last_records[chunk], chunk_records->size());
+        claim_lines(chunk_records->data(), expected * sizeof(PreparedTriangle));
+      }
+      // The chunk's record count, for the next draw's claim_lines.
+      struct KeepCount {
+        std::vector<std::uint32_t>* counts;
+        std::size_t chunk;
+        const std::uint32_t& prepared;
+        ~KeepCount() {
+          if (counts != nullptr) (*counts)[chunk] = prepared;
+        }
+      } const keep_count{prepare ? &last_records : nullptr, chunk, prepared};
       TinyFragments tiny;
       TinyBatch lanes;
       TinyCorners corners;
