@@ -126,16 +126,26 @@ class ThreadScratch {
       });
 }
 
-// Pass 2's tiles in a list a thread (parallel_for_lists): runs of consecutive tiles (bands of
-// rows) of about equal cost, so that a scene drawn again gives each thread the same tiles,
-// whose pixels (and the records of the triangles in them) stay in its caches, and the
-// threads seldom take another's tile. A tile's cost is its time in the previous draw over
-// the same grid (`times`), else its bin entries and a clear.
-void tiles_in_runs(const TileBins& bins, std::span<const float> times, int threads,
-                   WorkLists& out) {
-  const std::size_t tiles = bins.tiles();
+// Pass 2's tiles in a list a thread (parallel_for_lists): bands of consecutive tiles (rows
+// of the frame) of about equal cost, a tile's cost its time in the previous draw over the
+// same grid (`times`), else its bin entries and a clear. So a scene drawn again gives each
+// thread the same tiles, whose pixels stay in its caches, and the threads seldom take
+// another's tile. The bands go to the threads in order or in reverse, whichever draws more
+// of the entries on the thread that made them in pass 1 (a thread's chunks are the same run
+// of consecutive chunks draw after draw: parallel_for_range): a mesh whose triangles run
+// from the bottom of the frame to the top then keeps its records on their core. In reverse
+// only where that keeps a quarter more entries on their thread: a draw near even (the bunny,
+// the layers: within 10% either way from frame to frame) keeps its order, and so its
+// threads' tiles.
+constexpr double kReverseMargin = 1.25;
+
+void order_tiles(const TileBins& bins, std::span<const float> times, int threads, WorkLists& out) {
+  const std::size_t tiles = bins.tiles(), chunks = bins.chunks();
+  const auto n = static_cast<std::size_t>(threads);
   thread_local std::vector<double> kept_costs;
+  thread_local std::vector<std::uint8_t> kept_chunk_thread;
   std::vector<double>& costs = kept_costs;
+  std::vector<std::uint8_t>& chunk_thread = kept_chunk_thread;  // its list in pass 1
   costs.resize(tiles);
   double total = 0.0;
   for (std::size_t tile = 0; tile < tiles; ++tile) {
@@ -144,7 +154,7 @@ void tiles_in_runs(const TileBins& bins, std::span<const float> times, int threa
       cost = times[tile];
     } else {  // a clear costs about as much as drawing some 32 small triangles
       cost = 32.0;
-      for (std::size_t chunk = 0; chunk < bins.chunks(); ++chunk) {
+      for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         cost += static_cast<double>(bins.bin(chunk, tile).size());
       }
     }
@@ -152,19 +162,52 @@ void tiles_in_runs(const TileBins& bins, std::span<const float> times, int threa
     total += cost;
   }
   out.items.resize(tiles);
-  out.starts.assign(static_cast<std::size_t>(threads) + 1, 0);
+  out.starts.assign(n + 1, 0);
   double sum = 0.0;
-  int run = 1;  // run k starts past the tile where the sum reaches k / threads of the total
+  std::size_t run = 1;  // band k starts past the tile where the sum reaches k / n of the total
   for (std::size_t tile = 0; tile < tiles; ++tile) {
     out.items[tile] = static_cast<std::uint32_t>(tile);
     sum += costs[tile];
-    while (run < threads && sum >= total * run / threads) {
-      out.starts[static_cast<std::size_t>(run++)] = static_cast<std::uint32_t>(tile + 1);
+    while (run < n && sum >= total * static_cast<double>(run) / static_cast<double>(n)) {
+      out.starts[run++] = static_cast<std::uint32_t>(tile + 1);
     }
   }
-  for (; run <= threads; ++run) {
-    out.starts[static_cast<std::size_t>(run)] = static_cast<std::uint32_t>(tiles);
+  for (; run <= n; ++run) out.starts[run] = static_cast<std::uint32_t>(tiles);
+  if (n < 2) return;
+  // The entries band b would draw on the thread that made them: in order (thread b) and in
+  // reverse (thread n - 1 - b).
+  chunk_thread.resize(chunks);
+  for (std::size_t t = 0, chunk = 0; t < n; ++t) {  // parallel_for_range's runs
+    for (; chunk < chunks * (t + 1) / n; ++chunk) {
+      chunk_thread[chunk] = static_cast<std::uint8_t>(t);
+    }
   }
+  double in_order = 0.0, reversed = 0.0;
+  for (std::size_t band = 0; band < n; ++band) {
+    for (std::uint32_t tile = out.starts[band]; tile < out.starts[band + 1]; ++tile) {
+      for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+        const auto entries = static_cast<double>(bins.bin(chunk, tile).size());
+        if (chunk_thread[chunk] == band) in_order += entries;
+        if (chunk_thread[chunk] == n - 1 - band) reversed += entries;
+      }
+    }
+  }
+  if (reversed <= kReverseMargin * in_order) return;
+  // Band n - 1 - t to thread t: the tiles' order reversed band by band.
+  thread_local std::vector<std::uint32_t> kept_items, kept_starts;
+  std::vector<std::uint32_t>& items = kept_items;
+  std::vector<std::uint32_t>& starts = kept_starts;
+  items.clear();
+  starts.assign(1, 0);
+  for (std::size_t t = 0; t < n; ++t) {
+    const std::size_t band = n - 1 - t;
+    for (std::uint32_t tile = out.starts[band]; tile < out.starts[band + 1]; ++tile) {
+      items.push_back(tile);
+    }
+    starts.push_back(static_cast<std::uint32_t>(items.size()));
+  }
+  out.items.swap(items);
+  out.starts.swap(starts);
 }
 
 void dispatch(DrawContext& ctx, std::span<const ClipVertex> vertices,
@@ -498,7 +541,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   // tiles' threads write their own tiles').
   thread_local std::vector<float> kept_tile_times;
   std::vector<float>& tile_times = kept_tile_times;
-  tiles_in_runs(bins, tile_times, pass_threads(threads), tile_lists);
+  order_tiles(bins, tile_times, pass_threads(threads), tile_lists);
   tile_times.resize(tiles);
   parallel_for_lists(tile_lists, threads, [&](std::size_t tile) {
     const auto started = std::chrono::steady_clock::now();
