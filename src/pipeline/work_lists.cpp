@@ -163,7 +163,11 @@ void parallel_for_range(std::size_t count, std::size_t grain, int threads,
 namespace softgl {
 
 int hardware_thread_count() {
-  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
+  // Once: std::thread::hardware_concurrency reads /sys (about 6 us here, measured), and every
+  // pass of every draw asks (pass_threads).
+  static const int count =
+      static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
+  return count;
 }
 
 }  // namespace softgl
