@@ -78,6 +78,27 @@ void prefetch_record(const PreparedTriangle& record) {
   }
 }
 
+// A tile's time in microseconds into *out (when given) as it ends, however it ends.
+class TileTimer {
+ public:
+  explicit TileTimer(float* out)
+      : out_(out),
+        started_(out != nullptr ? std::chrono::steady_clock::now()
+                                : std::chrono::steady_clock::time_point{}) {}
+  ~TileTimer() {
+    if (out_ != nullptr) {
+      *out_ = std::chrono::duration<float, std::micro>(std::chrono::steady_clock::now() - started_)
+                  .count();
+    }
+  }
+  TileTimer(const TileTimer&) = delete;
+  TileTimer& operator=(const TileTimer&) = delete;
+
+ private:
+  float* out_;
+  std::chrono::steady_clock::time_point started_;
+};
+
 // The growing scratch of a context (its spans and clipped vertices), lent by the thread for
 // the context's life: a tile's fresh context would otherwise grow its own in every draw
 // (sphere_6k Gouraud, one thread: about 550 allocations a frame, valgrind's heap summary).
@@ -174,14 +195,16 @@ void order_tiles(const TileBins& bins, std::span<const float> times, int threads
   }
   for (; run <= n; ++run) out.starts[run] = static_cast<std::uint32_t>(tiles);
   if (n < 2) return;
-  // The entries band b would draw on the thread that made them: in order (thread b) and in
-  // reverse (thread n - 1 - b).
+  // Each chunk's thread: parallel_for_range's runs, one a thread, at most a thread a chunk.
   chunk_thread.resize(chunks);
-  for (std::size_t t = 0, chunk = 0; t < n; ++t) {  // parallel_for_range's runs
-    for (; chunk < chunks * (t + 1) / n; ++chunk) {
+  const std::size_t runs = std::min(n, chunks);
+  for (std::size_t t = 0, chunk = 0; t < runs; ++t) {
+    for (; chunk < chunks * (t + 1) / runs; ++chunk) {
       chunk_thread[chunk] = static_cast<std::uint8_t>(t);
     }
   }
+  // The entries band b would draw on the thread that made them: in order (thread b) and in
+  // reverse (thread n - 1 - b).
   double in_order = 0.0, reversed = 0.0;
   for (std::size_t band = 0; band < n; ++band) {
     for (std::uint32_t tile = out.starts[band]; tile < out.starts[band + 1]; ++tile) {
@@ -538,13 +561,14 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   thread_local WorkLists kept_tile_lists;
   WorkLists& tile_lists = kept_tile_lists;
   // Each tile's time in this draw, for the next one's runs (kept by the calling thread; the
-  // tiles' threads write their own tiles').
+  // tiles' threads write their own tiles'), on two threads or more.
   thread_local std::vector<float> kept_tile_times;
   std::vector<float>& tile_times = kept_tile_times;
   order_tiles(bins, tile_times, pass_threads(threads), tile_lists);
   tile_times.resize(tiles);
+  const bool time_tiles = pass_threads(threads) > 1;
   parallel_for_lists(tile_lists, threads, [&](std::size_t tile) {
-    const auto started = std::chrono::steady_clock::now();
+    const TileTimer timer(time_tiles ? &tile_times[tile] : nullptr);
     DrawStats not_counted;
     DrawContext t(ctx.state, ctx.target, tile_stats[tile]);
     const ThreadScratch scratch(t);
@@ -595,9 +619,6 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       }
     }
     flush_phong_queue(t);
-    tile_times[tile] =
-        std::chrono::duration<float, std::micro>(std::chrono::steady_clock::now() - started)
-            .count();
   });
 
   if (!depth_tiles.empty()) {
