@@ -195,11 +195,11 @@ void order_tiles(const TileBins& bins, std::span<const float> times, int threads
   }
   for (; run <= n; ++run) out.starts[run] = static_cast<std::uint32_t>(tiles);
   if (n < 2) return;
-  // Each chunk's thread: parallel_for_range's runs, one a thread, at most a thread a chunk.
+  // Each chunk's thread: its run in pass 1's parallel_for_range.
   chunk_thread.resize(chunks);
-  const std::size_t runs = std::min(n, chunks);
+  const std::size_t runs = range_runs(chunks, threads);
   for (std::size_t t = 0, chunk = 0; t < runs; ++t) {
-    for (; chunk < chunks * (t + 1) / runs; ++chunk) {
+    for (; chunk < range_run_start(chunks, runs, t + 1); ++chunk) {
       chunk_thread[chunk] = static_cast<std::uint8_t>(t);
     }
   }

@@ -41,29 +41,18 @@ struct alignas(64) ListCursor {
   void reset(std::uint32_t front, std::uint32_t back) {
     left.store(std::uint64_t{back} << 32 | front, std::memory_order_relaxed);
   }
-  // The front position, or false when the list is done.
-  bool take_front(std::uint32_t& position) {
+  // The front position (or with `back` the last), or false when the list is done.
+  bool take(bool back, std::uint32_t& position) {
     std::uint64_t now = left.load(std::memory_order_relaxed);
     for (;;) {
       const auto front = static_cast<std::uint32_t>(now),
-                 back = static_cast<std::uint32_t>(now >> 32);
-      if (front >= back) return false;
-      if (left.compare_exchange_weak(now, std::uint64_t{back} << 32 | (front + 1),
-                                     std::memory_order_relaxed)) {
-        position = front;
-        return true;
-      }
-    }
-  }
-  bool take_back(std::uint32_t& position) {
-    std::uint64_t now = left.load(std::memory_order_relaxed);
-    for (;;) {
-      const auto front = static_cast<std::uint32_t>(now),
-                 back = static_cast<std::uint32_t>(now >> 32);
-      if (front >= back) return false;
-      if (left.compare_exchange_weak(now, std::uint64_t{back - 1} << 32 | front,
-                                     std::memory_order_relaxed)) {
-        position = back - 1;
+                 end = static_cast<std::uint32_t>(now >> 32);
+      if (front >= end) return false;
+      const std::uint32_t taken = back ? end - 1 : front;
+      const std::uint64_t rest =
+          back ? std::uint64_t{end - 1} << 32 | front : std::uint64_t{end} << 32 | (front + 1);
+      if (left.compare_exchange_weak(now, rest, std::memory_order_relaxed)) {
+        position = taken;
         return true;
       }
     }
@@ -88,10 +77,10 @@ void run_lists(const std::vector<std::uint32_t>& starts, int threads,
     thread = thread < 0 ? 0 : thread % lists;  // TBB: the arena slot
     std::uint32_t position = 0;
     for (;;) {
-      bool found = cursors[thread].take_front(position);
+      bool found = cursors[thread].take(false, position);
       // Done with its own: the back of the next list that has items left.
       for (int k = 1; !found && k < lists; ++k) {
-        found = cursors[(thread + k) % lists].take_back(position);
+        found = cursors[(thread + k) % lists].take(true, position);
       }
       if (!found) return;
       body(position);
@@ -139,19 +128,19 @@ void parallel_for_range(std::size_t count, std::size_t grain, int threads,
                         const std::function<void(std::size_t, std::size_t)>& body) {
   grain = std::max<std::size_t>(grain, 1);
   const std::size_t blocks = (count + grain - 1) / grain;
-  threads = static_cast<int>(std::min<std::size_t>(pass_threads(threads), blocks));
-  if (threads <= 1 || blocks > UINT32_MAX) {  // the cursors count blocks in 32 bits
+  const std::size_t runs = range_runs(blocks, threads);
+  if (runs <= 1 || blocks > UINT32_MAX) {  // the cursors count blocks in 32 bits
     if (count > 0) body(0, count);
     return;
   }
-  // Thread t's blocks: the t-th of `threads` runs of consecutive blocks.
+  // Thread t's blocks: run t (range_run_start).
   thread_local std::vector<std::uint32_t> kept_starts;
   std::vector<std::uint32_t>& starts = kept_starts;
-  starts.resize(static_cast<std::size_t>(threads) + 1);
-  for (int t = 0; t <= threads; ++t) {
-    starts[t] = static_cast<std::uint32_t>(blocks * static_cast<std::size_t>(t) /
-                                           static_cast<std::size_t>(threads));
+  starts.resize(runs + 1);
+  for (std::size_t t = 0; t <= runs; ++t) {
+    starts[t] = static_cast<std::uint32_t>(range_run_start(blocks, runs, t));
   }
+  threads = static_cast<int>(runs);
   run_lists(starts, threads, [&](std::uint32_t block) {
     const std::size_t first = block * grain;
     body(first, std::min(count, first + grain));

@@ -8,6 +8,7 @@
 // items from the back of another's (the load stays balanced when the lists are not). Which
 // thread does an item never changes what the item writes: the pictures and the counts do
 // not depend on it.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -32,10 +33,20 @@ int pass_threads(int threads);
 void parallel_for_lists(const WorkLists& work, int threads,
                         const std::function<void(std::size_t)>& body);
 
+// How parallel_for_range shares `blocks` blocks between `threads` threads: in
+// range_runs(blocks, threads) runs of consecutive blocks (one a thread, at most one thread a
+// block), run t starting at block range_run_start(blocks, runs, t) (t = runs: the end).
+inline std::size_t range_runs(std::size_t blocks, int threads) {
+  return std::min(static_cast<std::size_t>(pass_threads(threads)), blocks);
+}
+inline std::size_t range_run_start(std::size_t blocks, std::size_t runs, std::size_t t) {
+  return blocks * t / runs;
+}
+
 // Runs body(first, last) over [0, count) in blocks of `grain` on up to `threads` threads,
-// thread t's list the t-th of pass_threads(threads) runs of consecutive blocks, so that a
-// thread takes the same part of the range draw after draw. One thread, or a range of one
-// block: body(0, count) once.
+// thread t's list run t of consecutive blocks (range_runs), so that a thread takes the same
+// part of the range draw after draw. One thread, or a range of one block: body(0, count)
+// once.
 void parallel_for_range(std::size_t count, std::size_t grain, int threads,
                         const std::function<void(std::size_t, std::size_t)>& body);
 
@@ -48,6 +59,7 @@ void parallel_for_range(std::size_t count, std::size_t grain, int threads,
 inline void claim_lines(void* first, std::size_t bytes) {
   auto* const line = static_cast<volatile unsigned char*>(first);
   for (std::size_t offset = 0; offset < bytes; offset += 64) line[offset] = 0;
+  if (bytes > 0) line[bytes - 1] = 0;  // the last line, where `first` is not on a line's start
 }
 
 }  // namespace softgl::pipeline
