@@ -46,6 +46,17 @@ struct PreparedTriangle {
 };
 static_assert(sizeof(PreparedTriangle) <= 224, "a prepared triangle in 3.5 cache lines");
 
+// Asks for the record's lines ahead of its use: a tile's records are scattered through its
+// chunks' arrays (tiled_draw.cpp), written long before, and miss the cache unless asked for
+// early. A tile asks kPrefetchAhead records ahead: about the time of drawing a small triangle.
+inline constexpr std::size_t kPrefetchAhead = 4;
+inline void prefetch_prepared_triangle(const PreparedTriangle& record) {
+  const char* bytes = reinterpret_cast<const char*>(&record);
+  for (std::size_t offset = 0; offset < sizeof(PreparedTriangle); offset += 64) {
+    __builtin_prefetch(bytes + offset);
+  }
+}
+
 // One fragment of a tiny flat or Gouraud triangle, shaded while the triangle is prepared
 // (prepare_triangle): its pixel, its quantised depth and its packed colour, all that is left
 // for its tile is the depth test and the write (draw_prepared_fragments). A triangle of about
@@ -92,6 +103,12 @@ Preparation prepare_triangle(DrawContext& ctx, std::span<const ClipVertex> verti
                              TinyFragments* fragments = nullptr);
 // The prepared triangle's pixels inside ctx.tile_rect.
 void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle);
+// draw_prepared_triangle of triangles[0], triangles[1], ... for as long as they are small ones
+// of one shading (shade_small_records, span_shading.hpp), in one call; returns how many it
+// drew: the next one, if any, is draw_prepared_triangle's.
+std::size_t draw_prepared_small_triangles(DrawContext& ctx,
+                                          const PreparedTriangle* const* triangles,
+                                          std::size_t count);
 // The depth test and writes of prepared fragments fragment_at(0) .. fragment_at(count - 1) in
 // that order, as the span loop makes them (their pixels lie in ctx.tile_rect): the test
 // against the stored depth, the depth written where it passes and writes are on (nothing

@@ -16,7 +16,9 @@
 #include <type_traits>
 
 #include "pipeline/fragment_lanes-inl.hpp"
+#include "pipeline/primitive_stages.hpp"
 #include "pipeline/span_shading.hpp"
+#include "raster/triangle_raster.hpp"
 #include "shade/lighting_lanes-inl.hpp"
 
 #ifndef SOFTGL_PIPELINE_SPAN_COMPRESS_TABLE
@@ -685,6 +687,52 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
   });
 }
 
+// ShadeSmallRecords for records shaded as kShading.
+template <SpanShading kShading>
+HWY_INLINE std::size_t shade_small_records_as(const SpanState& state,
+                                              const PreparedTriangle* const* records,
+                                              std::size_t count, const SpanTarget& target,
+                                              std::uint64_t* fragments, std::uint64_t* passed,
+                                              PhongQueue* queue) {
+  const PixelRect writable{target.writable_x0, target.writable_y0, target.writable_x1,
+                           target.writable_y1};
+  std::size_t k = 0;
+  for (; k < count; ++k) {
+    const PreparedTriangle& r = *records[k];
+    if (!r.small || r.span.shading != kShading) break;
+    if (k + kPrefetchAhead < count) prefetch_prepared_triangle(*records[k + kPrefetchAhead]);
+    // draw_prepared_triangle's edges and raster::EdgeWalk at the box's first centre: exact in
+    // 32 bits for a small triangle (SmallTriangleEdges).
+    const PixelRect box = raster::intersect(r.bounds, writable);
+    if (box.x0 >= box.x1 || box.y0 >= box.y1) continue;
+    SmallTriangleEdges e{box.x0, box.y0, box.x1, box.y1, {}, {}, {}};
+    const std::int64_t px0 = raster::pixel_center_fixed(box.x0);
+    const std::int64_t py0 = raster::pixel_center_fixed(box.y0);
+    for (int i = 0; i < 3; ++i) {
+      const PreparedTriangle::Edge& edge = r.edge[i];
+      const std::int64_t bias = (r.edge_biases >> i) & 1u ? -1 : 0;
+      e.origin[i] = static_cast<std::int32_t>(std::int64_t{edge.a} * px0 +
+                                              std::int64_t{edge.b} * py0 + edge.c + bias);
+      e.step_x[i] = static_cast<std::int32_t>(std::int64_t{edge.a} * raster::kSubpixelScale);
+      e.step_y[i] = static_cast<std::int32_t>(std::int64_t{edge.b} * raster::kSubpixelScale);
+    }
+    std::uint64_t generated = 0;
+    *passed += shade_small_triangle_as<kShading>(state, r.span, e, target, &generated, queue);
+    *fragments += generated;
+  }
+  return k;
+}
+
+std::size_t ShadeSmallRecords(const SpanState& state, const PreparedTriangle* const* records,
+                              std::size_t count, const SpanTarget& target, std::uint64_t* fragments,
+                              std::uint64_t* passed, PhongQueue* queue) {
+  if (count == 0) return 0;
+  return with_shading(records[0]->span.shading, [&](auto shading) {
+    return static_cast<std::uint64_t>(shade_small_records_as<decltype(shading)::value>(
+        state, records, count, target, fragments, passed, queue));
+  });
+}
+
 std::size_t PhongBatchPixels() {
   return kPhongBatch * hn::Lanes(FloatTag());
 }
@@ -705,6 +753,7 @@ namespace softgl::pipeline {
 
 HWY_EXPORT(ShadeSpans);
 HWY_EXPORT(ShadeSmallTriangle);
+HWY_EXPORT(ShadeSmallRecords);
 HWY_EXPORT(FlushPhongQueue);
 HWY_EXPORT(PhongBatchPixels);
 HWY_EXPORT(LightPhongBatch);
@@ -727,6 +776,14 @@ std::uint64_t shade_small_triangle(const SpanState& state, const SpanTriangle& t
                                    std::uint64_t* fragments, PhongQueue* phong_queue) {
   return HWY_DYNAMIC_DISPATCH(ShadeSmallTriangle)(state, triangle, edges, target, fragments,
                                                   phong_queue);
+}
+
+std::size_t shade_small_records(const SpanState& state, const PreparedTriangle* const* records,
+                                std::size_t count, const SpanTarget& target,
+                                std::uint64_t* fragments, std::uint64_t* passed,
+                                PhongQueue* phong_queue) {
+  return HWY_DYNAMIC_DISPATCH(ShadeSmallRecords)(state, records, count, target, fragments, passed,
+                                                 phong_queue);
 }
 
 void flush_phong_queue(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {

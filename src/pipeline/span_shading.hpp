@@ -132,6 +132,21 @@ std::uint64_t shade_small_triangle(const SpanState& state, const SpanTriangle& t
                                    const SmallTriangleEdges& edges, const SpanTarget& target,
                                    std::uint64_t* fragments, PhongQueue* phong_queue);
 
+struct PreparedTriangle;  // primitive_stages.hpp
+
+// Shades prepared triangles records[0], records[1], ... inside the target's writable
+// rectangle, each as shade_small_triangle does with the edges at its box's first centre, for as
+// long as they are small ones (PreparedTriangle::small) shaded as the first is: one call for a
+// run of a tile's records, where the calls for each one (the edges copied into a setup and
+// walked in 64 bits, the target and the dispatch looked up again, the counts written back)
+// took 7.6% of the bunny's one-thread Gouraud frame (perf). Returns how many it took; adds their
+// covered pixels to *fragments and those that passed the depth test to *passed. Phong pixels join
+// `phong_queue`.
+std::size_t shade_small_records(const SpanState& state, const PreparedTriangle* const* records,
+                                std::size_t count, const SpanTarget& target,
+                                std::uint64_t* fragments, std::uint64_t* passed,
+                                PhongQueue* phong_queue);
+
 // Shades every pixel of `spans` (the runs of one triangle). Returns how many passed the depth
 // test. Phong pixels join `phong_queue` as in shade_small_triangle.
 std::uint64_t shade_spans(const SpanState& state, const SpanTriangle& triangle, const Span* spans,

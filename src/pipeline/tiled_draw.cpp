@@ -66,17 +66,9 @@ TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid, std::span<const
   return tiles_of_bounds(grid, box);
 }
 
-// A tile's records are scattered through its chunks' arrays (the bins hold what touches the
-// tile, in draw order), written long before: loads that always miss the cache unless asked for
-// early. kPrefetchAhead entries ahead covers the time of drawing a small triangle.
-constexpr std::size_t kPrefetchAhead = 4;
-
-void prefetch_record(const PreparedTriangle& record) {
-  const char* bytes = reinterpret_cast<const char*>(&record);
-  for (std::size_t offset = 0; offset < sizeof(PreparedTriangle); offset += 64) {
-    __builtin_prefetch(bytes + offset);
-  }
-}
+// A run of a bin's record entries is drawn by one call (draw_prepared_small_triangles),
+// up to this many at a time.
+constexpr std::size_t kRecordRun = 32;
 
 // A tile's time in microseconds into *out (when given) as it ends, however it ends.
 class TileTimer {
@@ -592,10 +584,20 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       for (std::size_t k = 0; k < bin.size(); ++k) {
         const std::uint32_t entry = bin[k];
         if (k + kPrefetchAhead < bin.size() && (bin[k + kPrefetchAhead] & kRecordBit)) {
-          prefetch_record(records[chunk][bin[k + kPrefetchAhead] & ~kRecordBit]);
+          prefetch_prepared_triangle(records[chunk][bin[k + kPrefetchAhead] & ~kRecordBit]);
         }
         if (entry & kRecordBit) {
-          draw_prepared_triangle(t, records[chunk][entry & ~kRecordBit]);
+          // The run of record entries from here: its small triangles in one call each stretch.
+          const PreparedTriangle* run[kRecordRun];
+          std::size_t n = 0;
+          for (; n < kRecordRun && k + n < bin.size() && (bin[k + n] & kRecordBit); ++n) {
+            run[n] = &records[chunk][bin[k + n] & ~kRecordBit];
+          }
+          for (std::size_t drawn = 0; drawn < n;) {
+            drawn += draw_prepared_small_triangles(t, run + drawn, n - drawn);
+            if (drawn < n) draw_prepared_triangle(t, *run[drawn++]);
+          }
+          k += n - 1;
           continue;
         }
         if (entry & kFragmentBit) {

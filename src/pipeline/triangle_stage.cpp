@@ -196,13 +196,17 @@ bool is_small(const raster::TriangleSetup& t) {
 // The covered runs of the triangle inside the context's tile, through the span loop; a small
 // triangle of the half-space rasterizer through its coverage test in lanes instead
 // (shade_small_triangle: no runs to find, a few lanes of rows at once).
+// Where the span loop writes: the target's buffers, the context's tile writable.
+SpanTarget span_target_of(const DrawContext& ctx) {
+  return {ctx.target.color_data(), static_cast<std::size_t>(ctx.target.row_length()),
+          ctx.target.depth_data(), static_cast<std::size_t>(ctx.target.width()),
+          ctx.tile_rect.x0,        ctx.tile_rect.x1,
+          ctx.tile_rect.y0,        ctx.tile_rect.y1};
+}
+
 void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const SpanTriangle& s,
                          bool small) {
-  const SpanTarget target{
-      ctx.target.color_data(), static_cast<std::size_t>(ctx.target.row_length()),
-      ctx.target.depth_data(), static_cast<std::size_t>(ctx.target.width()),
-      ctx.tile_rect.x0,        ctx.tile_rect.x1,
-      ctx.tile_rect.y0,        ctx.tile_rect.y1};
+  const SpanTarget target = span_target_of(ctx);
   if (ctx.state.raster == RasterMethod::HalfSpace && small) {
     const PixelRect r = raster::intersect(t.bounds, ctx.tile_rect);
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
@@ -562,6 +566,19 @@ void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle) 
   }
   setup.bounds = triangle.bounds;
   shade_covered_spans(ctx, setup, triangle.span, triangle.small);
+}
+
+std::size_t draw_prepared_small_triangles(DrawContext& ctx,
+                                          const PreparedTriangle* const* triangles,
+                                          std::size_t count) {
+  if (ctx.state.raster != RasterMethod::HalfSpace) return 0;  // shade_covered_spans' condition
+  std::uint64_t fragments = 0, passed = 0;
+  const std::size_t drawn = shade_small_records(
+      ctx.span_state, triangles, count, span_target_of(ctx), &fragments, &passed, &ctx.phong_queue);
+  ctx.stats.fragments_generated += fragments;
+  ctx.stats.fragments_passed_depth += passed;
+  if (!ctx.keep_phong_queue) flush_phong_queue(ctx);
+  return drawn;
 }
 
 }  // namespace softgl::pipeline
