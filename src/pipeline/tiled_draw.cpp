@@ -356,10 +356,11 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           chunk_records->resize(std::max(needed, 2 * chunk_records->size()));
         }
       };
-      // The primitives of `corners` through the lanes, with their counts.
-      const auto settle_in_lanes = [&](const std::span<const VertexCodes> of, std::size_t n) {
+      // The primitives of `batch_corners` through the lanes, with their counts.
+      const auto settle_in_lanes = [&](const std::span<const VertexCodes> of,
+                                       const TinyCorners& batch_corners, std::size_t n) {
         make_room(n);
-        prepare_tiny_triangles(counting, of.data(), corners, n, lanes,
+        prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes,
                                chunk_records->data() + prepared);
         lanes_first_record = prepared;
         prepared += lanes.records;
@@ -442,7 +443,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
             };
             if (tiny_lanes) {
               for (std::size_t j = 0; j < n; ++j) corners.set(j, triangle_at(j));
-              settle_in_lanes(batch, n);
+              settle_in_lanes(batch, corners, n);
             }
             for_each_left(tiny_lanes, n, [&](std::size_t j) {
               if (tiny_lanes && bin_settled(j)) return true;
@@ -462,31 +463,57 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       // The primitives assembled kTinyBatch at a time, this batch's and the next one's (for
       // the prefetch below), each batch's vertex ids checked before anything reads through
       // them: an id beyond the vertices stops the draw before pass 2 (draw() throws).
+      // An indexed GL_TRIANGLES draw's batches go from the indices straight into the lanes'
+      // corners (triangle i: elements 3i, 3i + 1, 3i + 2, provoked by the last, as
+      // assemble_primitive_range makes it), its Primitive made only for the scalar path: the
+      // primitives written and read back into the corners were 3-5% of a mesh's frame.
+      const bool direct_corners =
+          source->type == PrimitiveType::Triangles && !source->indices.empty();
       assembly::Primitive batches[2][kTinyBatch];
-      const auto assemble_batch = [&](std::size_t i0, assembly::Primitive* out) {
+      TinyCorners corner_batches[2];
+      const auto assemble_batch = [&](std::size_t i0, std::size_t b) {
         const std::size_t last = std::min(end, i0 + kTinyBatch);
-        if (source->assemble(i0, last, out) < vertex_limit) return true;
+        std::uint32_t largest = 0;
+        if (direct_corners) {
+          TinyCorners& out = corner_batches[b];
+          const std::uint32_t* element = source->indices.data() + 3 * i0;
+          for (std::size_t j = 0; j < last - i0; ++j, element += 3) {
+            for (int k = 0; k < 3; ++k) out.corner[k][j] = element[k];
+            out.provoking[j] = element[2];
+            largest = std::max({largest, element[0], element[1], element[2]});
+          }
+        } else {
+          largest = source->assemble(i0, last, batches[b]);
+        }
+        if (largest < vertex_limit) return true;
         bad_index.store(true);
         return false;
       };
-      if (!assemble_batch(begin, batches[0])) continue;
+      const auto primitive_at = [&](std::size_t b, std::size_t j) -> assembly::Primitive {
+        if (!direct_corners) return batches[b][j];
+        const TinyCorners& c = corner_batches[b];
+        return {{c.corner[0][j], c.corner[1][j], c.corner[2][j]}, c.provoking[j], 3, 0b111};
+      };
+      if (!assemble_batch(begin, 0)) continue;
       std::size_t lanes_resume = begin;  // kSkipLanesAfterScalarBatch
       for (std::size_t i0 = begin, b = 0; i0 < end; i0 += kTinyBatch, b ^= 1) {
         const std::size_t n = std::min(kTinyBatch, end - i0);
-        const assembly::Primitive* const batch = batches[b];
-        const assembly::Primitive* const next = batches[b ^ 1];
         const std::size_t next_n = std::min(kTinyBatch, end - (i0 + n));
-        if (next_n > 0 && !assemble_batch(i0 + n, batches[b ^ 1])) break;
+        if (next_n > 0 && !assemble_batch(i0 + n, b ^ 1)) break;
         const bool in_lanes = tiny_lanes && i0 >= lanes_resume;
         if (in_lanes) {
-          for (std::size_t j = 0; j < n; ++j) corners.set(j, batch[j]);
+          if (!direct_corners) {
+            for (std::size_t j = 0; j < n; ++j) corner_batches[b].set(j, batches[b][j]);
+          }
           // The next batch's window vertices, fetched while this one is settled: in a mesh's
           // order they miss the cache, and the lanes' gathers wait for them (prefetching
           // their codes too measured no better).
           for (std::size_t j = 0; j < next_n; ++j) {
-            for (const std::uint32_t v : next[j].v) __builtin_prefetch(&ctx.window_vertices[v]);
+            for (const std::uint32_t v : primitive_at(b ^ 1, j).v) {
+              __builtin_prefetch(&ctx.window_vertices[v]);
+            }
           }
-          settle_in_lanes(codes, n);
+          settle_in_lanes(codes, corner_batches[b], n);
           std::size_t scalar = 0;
           for (std::size_t j = 0; j < n; ++j) scalar += lanes.outcome[j] == TinyOutcome::Scalar;
           if (2 * scalar > n) lanes_resume = i0 + kSkipLanesAfterScalarBatch;
@@ -494,7 +521,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         for_each_left(in_lanes, n, [&](std::size_t j) {
           if (in_lanes && bin_settled(j)) return true;
           const std::size_t i = i0 + j;
-          const assembly::Primitive& primitive = batch[j];
+          const assembly::Primitive primitive = primitive_at(b, j);
           if (chunk_records != nullptr && primitive.count == 3) {
             make_room(1);
             PreparedTriangle& record = (*chunk_records)[prepared];
