@@ -31,9 +31,14 @@ static_assert(sizeof(WindowVertex) % sizeof(float) == 0 && offsetof(WindowVertex
               offsetof(WindowVertex, eye_position) % sizeof(float) == 0 &&
               offsetof(WindowVertex, eye_normal) % sizeof(float) == 0);
 // The snapped coordinates of a triangle the lanes settle lie within this many subpixels of
-// each other (8 pixels): every edge value of its candidates is then below 2^23 in magnitude,
-// exact in 32-bit lanes. Wider triangles are left to prepare_triangle.
-inline constexpr int kMaxExtent = 8 * raster::kSubpixelScale;
+// each other (16 pixels, the span loop's small triangles: kSmallTriangleSize): each edge's a
+// and b, and each candidate centre's distance to a corner, are then at most 2^12, every edge
+// value at most 2^25 in magnitude, exact in 32-bit lanes. Wider triangles are left to
+// prepare_triangle. (8 pixels until 2026-12-22: the bunny's triangles of 8 to 16 pixels went
+// one at a time through prepare_triangle, 4.7% of its one-thread frame.)
+inline constexpr int kMaxExtent = 16 * raster::kSubpixelScale;
+static_assert(kMaxExtent <= kSmallTriangleSize * raster::kSubpixelScale,
+              "the lanes' records are small ones (PreparedTriangle::small)");
 }  // namespace softgl::pipeline::tiny_layout
 #endif
 
@@ -206,6 +211,7 @@ HWY_INLINE void gather_shading(const WindowVertex* window, const std::int32_t* v
 HWY_INLINE Int32Vec bounded_difference(Int32Vec a, Int32Vec b) {
   const Int32Tag di;
   constexpr int kBound = 1 << 12;
+  static_assert(layout::kMaxExtent <= kBound);
   return hn::Min(hn::Max(hn::Sub(a, b), hn::Set(di, -kBound)), hn::Set(di, kBound));
 }
 

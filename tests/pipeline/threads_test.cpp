@@ -265,13 +265,14 @@ TEST(Threads, TinyTrianglesShadedWhilePreparedAreTheSerialLoops) {
   expect_tiles_draw_the_serial_loops(tiny_scene, 28, 500);
 }
 
-// Separate triangles from a fraction of a pixel to a dozen pixels, which a tiled draw
+// Separate triangles from a fraction of a pixel to 17 pixels and more, which a tiled draw
 // prepares 16 at a time in SIMD lanes and settles there when tiny (tiny_triangles.hpp), the
 // others one at a time: every culling mode and front face, lighting, a scissor cutting the
-// candidates, degenerate ones (a repeated corner, collinear corners), slivers longer than the
-// lanes' reach (tiny_layout::kMaxExtent), some with only a few candidates in the frame, rows and
-// columns of up to four candidates, corners on pixel centres and edges where the tie rule decides,
-// and a count that leaves the last vector of lanes part full.
+// candidates, degenerate ones (a repeated corner, collinear corners), triangles as wide and
+// tall as the lanes' reach (tiny_layout::kMaxExtent, 16 pixels) and a pixel either side of it,
+// slivers longer than it, some with only a few candidates in the frame, rows and columns of up
+// to four candidates, corners on pixel centres and edges where the tie rule decides, and a
+// count that leaves the last vector of lanes part full.
 Scene tiny_lanes_scene(std::uint32_t seed, int width, int height) {
   Scene s = tiny_scene(seed, width, height);  // its frustum, light, depth and masks
   std::mt19937 rng(seed * 15485863u + 5u);
@@ -314,10 +315,14 @@ Scene tiny_lanes_scene(std::uint32_t seed, int width, int height) {
     } else if (kind < 0.8f) {  // degenerate: a repeated corner, or three in a line
       u = glm::vec3(pixel * spot(rng), pixel * spot(rng), 0.0f);
       v = chance(0.5f) ? u : 2.0f * u;
-    } else {  // up to a dozen pixels
+    } else if (kind < 0.9f) {  // up to a dozen pixels
       const float size = pixel * (2.0f + 10.0f * unit(rng));
       u = glm::vec3(size, size * 0.4f * spot(rng), 0.2f * size);
       v = glm::vec3(size * spot(rng), size, 0.0f);
+    } else {  // 15 to 17 pixels wide and tall, about the lanes' reach (on the grid: exactly)
+      const float size = pixel * (15.0f + 2.0f * unit(rng));
+      u = glm::vec3(size, size * 0.3f * unit(rng), 0.1f * size);
+      v = glm::vec3(size * 0.3f * unit(rng), size, 0.0f);
     }
     if (chance(0.25f)) {  // corners on pixel centres or edges
       const glm::vec3 grid = chance(0.5f) ? glm::vec3(0.5f * pixel) : glm::vec3(pixel);
