@@ -368,6 +368,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         counts.primitives_trivially_accepted += lanes.accepted;
         counts.triangles_culled += lanes.culled;
         counts.triangles_rasterized += lanes.rasterized;
+        counts.primitives_trivially_rejected += lanes.rejected;
       };
       // A prepared fragment, to the tile of its pixel.
       const auto bin_fragment = [&](const PreparedFragment& f) {

@@ -345,7 +345,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
   const bool back_colors = shade::back_colors_used(state);
   const Int32Vec zero = hn::Zero(di), one = hn::Set(di, 1);
   const Int32Mask every = hn::FirstN(di, lanes_total), none = hn::FirstN(di, 0);
-  out.accepted = out.culled = out.rasterized = out.records = 0;
+  out.accepted = out.culled = out.rasterized = out.rejected = out.records = 0;
 
   for (std::size_t t0 = 0; t0 < n; t0 += lanes_total) {
     const std::size_t m = std::min(lanes_total, n - t0);
@@ -404,6 +404,16 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     const Int32Mask accepted = hn::And(
         hn::And(live, hn::Eq(hn::And(all, hn::Set(di, kFlags | 0xFF)), hn::Set(di, kFlags))),
         hn::Eq(hn::And(any, hn::Set(di, 0x00FFFF00)), zero));
+    // Its trivial reject (the text's case 2): every corner valid, all beyond one view-volume
+    // or user plane. Finished here, counted as prepare_triangle counts it: a mesh that runs
+    // off the frame (sphere_1m) rejects many, which went one at a time to prepare_triangle.
+    const Int32Mask rejected = hn::And(
+        hn::And(live,
+                hn::Ne(hn::And(all, hn::Set(di, static_cast<std::int32_t>(clip::kCodesValidBit))),
+                       zero)),
+        hn::Ne(hn::And(all, hn::Set(di, 0x00FF00FF)), zero));
+    out.rejected += static_cast<std::uint32_t>(hn::CountTrue(di, rejected));
+    const Int32Mask neither = hn::AndNot(rejected, hn::Not(accepted));  // the scalar path's
 
     // Facing from cull::twice_signed_area in double, its sign as -1, 0 or 1.
     DoubleVec sign_parts[kParts];
@@ -427,7 +437,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     if (hn::AllFalse(di, faces)) {  // all culled, degenerate or the scalar path's
       out.accepted += static_cast<std::uint32_t>(hn::CountTrue(di, accepted));
       out.culled += static_cast<std::uint32_t>(hn::CountTrue(di, hn::And(accepted, culled)));
-      settle(hn::Not(accepted), zero, none);
+      settle(neither, zero, none);
       continue;
     }
 
@@ -496,8 +506,8 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     const Int32Mask color_elsewhere =
         shading == SpanShading::Flat ? hn::Not(corner_provokes) : none;
     const Int32Mask scalar =
-        hn::Or(hn::Not(accepted),
-               hn::And(faces, hn::Or(hn::Or(back_needed, color_elsewhere), hn::Not(narrow))));
+        hn::Or(neither, hn::And(hn::And(accepted, faces),
+                                hn::Or(hn::Or(back_needed, color_elsewhere), hn::Not(narrow))));
     const Int32Mask settled = hn::AndNot(scalar, accepted);
     // Set up: tiny ones to shade here, the others to prepare (a PreparedTriangle record).
     const Int32Mask drawn = hn::And(settled, set_up);

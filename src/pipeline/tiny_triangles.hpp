@@ -1,8 +1,8 @@
 #pragma once
 // Small triangles prepared several at a time, one triangle a SIMD lane: what
 // prepare_triangle (primitive_stages.hpp) does with a triangle of a tiled draw whose corners
-// lie within a few pixels of each other — the trivial accept by the outcodes, facing and
-// culling, the snapped setup, and then either (at most kMaxPreparedFragments candidate
+// lie within a few pixels of each other — the trivial accept or reject by the outcodes,
+// facing and culling, the snapped setup, and then either (at most kMaxPreparedFragments candidate
 // pixels) the exact coverage of its candidate centres and the shading of the covered ones,
 // or its PreparedTriangle record — in the same integer and IEEE operations in the same
 // order, so every fragment, record and count is the one prepare_triangle makes. One
@@ -29,7 +29,8 @@ inline constexpr std::size_t kTinyBatch = 16;
 
 enum class TinyOutcome : std::uint8_t {
   Scalar,     // not settled in lanes: prepare_triangle, as if the lanes had not seen it
-  Finished,   // nothing to draw (rejected by facing, degenerate, off the target, no centre)
+  Finished,   // nothing to draw (trivially rejected, culled, degenerate, off the target,
+              // no centre)
   Fragments,  // fragment[s][i] for each bit s of covered[i], in that order
   Prepared,   // records[record_slot[i]] holds it, as Preparation::Prepared's `out`
 };
@@ -42,8 +43,9 @@ struct TinyBatch {
   PreparedFragment fragment[kMaxPreparedFragments][kTinyBatch];
   std::uint8_t record_slot[kTinyBatch];  // Prepared: its record, from the caller's first
   std::uint32_t records = 0;             // how many records were written
-  // prepare_triangle's counts for the triangles settled here (none for the Scalar ones).
-  std::uint32_t accepted = 0, culled = 0, rasterized = 0;
+  // prepare_triangle's counts for the triangles settled here (none for the Scalar ones):
+  // trivially accepted, culled, rasterized, trivially rejected.
+  std::uint32_t accepted = 0, culled = 0, rasterized = 0, rejected = 0;
   // Phong: each fragment's eye position (x y z) and normal (x y z), by candidate, value and
   // triangle; the fragment's colour is left 0. (Last: the fields above stay as compact as
   // they were for the other shadings.)

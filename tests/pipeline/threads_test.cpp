@@ -270,7 +270,8 @@ TEST(Threads, TinyTrianglesShadedWhilePreparedAreTheSerialLoops) {
 // others one at a time: every culling mode and front face, lighting, a scissor cutting the
 // candidates, degenerate ones (a repeated corner, collinear corners), triangles as wide and
 // tall as the lanes' reach (tiny_layout::kMaxExtent, 16 pixels) and a pixel either side of it,
-// slivers longer than it, some with only a few candidates in the frame, rows and columns of up
+// slivers longer than it, some with only a few candidates in the frame, some wholly outside it
+// (trivially rejected), rows and columns of up
 // to four candidates, corners on pixel centres and edges where the tie rule decides, and a
 // count that leaves the last vector of lanes part full.
 Scene tiny_lanes_scene(std::uint32_t seed, int width, int height) {
@@ -319,10 +320,21 @@ Scene tiny_lanes_scene(std::uint32_t seed, int width, int height) {
       const float size = pixel * (2.0f + 10.0f * unit(rng));
       u = glm::vec3(size, size * 0.4f * spot(rng), 0.2f * size);
       v = glm::vec3(size * spot(rng), size, 0.0f);
-    } else {  // 15 to 17 pixels wide and tall, about the lanes' reach (on the grid: exactly)
-      const float size = pixel * (15.0f + 2.0f * unit(rng));
+    } else if (kind < 0.95f) {  // 15 to 17 pixels wide and tall, about the lanes' reach
+      const float size = pixel * (15.0f + 2.0f * unit(rng));  // (on the grid: exactly)
       u = glm::vec3(size, size * 0.3f * unit(rng), 0.1f * size);
       v = glm::vec3(size * 0.3f * unit(rng), size, 0.0f);
+    } else {  // a few pixels, wholly beyond the left, right, bottom or top of the frame
+      const float size = pixel * (1.0f + 4.0f * unit(rng));
+      const float beyond = 0.8f + 0.4f * unit(rng);  // the frame's edges: about +-0.72, +-0.5
+      const int side = static_cast<int>(4.0f * unit(rng)) % 4;
+      a = side < 2 ? glm::vec3(side == 0 ? -beyond : beyond, spot(rng), 0.0f)
+                   : glm::vec3(spot(rng), side == 2 ? -beyond : beyond, 0.0f);
+      u = glm::vec3(size, size * spot(rng), 0.0f);
+      v = glm::vec3(size * spot(rng), size, 0.0f);
+      // Now and then, beyond the right, a corner whose clip x overflows to infinity: not valid,
+      // so its triangle is dropped uncounted, not rejected.
+      if (side == 1 && chance(0.3f)) u.x = 3.4e38f;
     }
     if (chance(0.25f)) {  // corners on pixel centres or edges
       const glm::vec3 grid = chance(0.5f) ? glm::vec3(0.5f * pixel) : glm::vec3(pixel);
