@@ -466,8 +466,9 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       // them: an id beyond the vertices stops the draw before pass 2 (draw() throws).
       // An indexed GL_TRIANGLES draw's batches go from the indices straight into the lanes'
       // corners (triangle i: elements 3i, 3i + 1, 3i + 2, provoked by the last, as
-      // assemble_primitive_range makes it), its Primitive made only for the scalar path: the
-      // primitives written and read back into the corners were 3-5% of a mesh's frame.
+      // assemble_primitive_range makes it), its Primitive made only for the scalar path
+      // (assemble_primitive_range alone was 2% of the bunny's one-thread frame and 4% of the
+      // 1M sphere's, perf).
       const bool direct_corners =
           source->type == PrimitiveType::Triangles && !source->indices.empty();
       assembly::Primitive batches[2][kTinyBatch];
