@@ -193,9 +193,6 @@ bool is_small(const raster::TriangleSetup& t) {
          std::max({t.y[0], t.y[1], t.y[2]}) - std::min({t.y[0], t.y[1], t.y[2]}) <= kLimit;
 }
 
-// The covered runs of the triangle inside the context's tile, through the span loop; a small
-// triangle of the half-space rasterizer through its coverage test in lanes instead
-// (shade_small_triangle: no runs to find, a few lanes of rows at once).
 // Where the span loop writes: the target's buffers, the context's tile writable.
 SpanTarget span_target_of(const DrawContext& ctx) {
   return {ctx.target.color_data(), static_cast<std::size_t>(ctx.target.row_length()),
@@ -204,6 +201,9 @@ SpanTarget span_target_of(const DrawContext& ctx) {
           ctx.tile_rect.y0,        ctx.tile_rect.y1};
 }
 
+// The covered runs of the triangle inside the context's tile, through the span loop; a small
+// triangle of the half-space rasterizer through its coverage test in lanes instead
+// (shade_small_triangle: no runs to find, a few lanes of rows at once).
 void shade_covered_spans(DrawContext& ctx, const raster::TriangleSetup& t, const SpanTriangle& s,
                          bool small) {
   const SpanTarget target = span_target_of(ctx);
