@@ -93,19 +93,59 @@ HWY_INLINE FloatVec quantised_depth_lanes(const SpanState& state, FloatVec z) {
 #endif
 }
 
+// pack_rgba8 of four channels, a pixel a lane: red in the low byte (channel_bits of each,
+// shifted into place). On x86 each channel takes Min(1, v) * 255 + 0.5 truncated, and
+// saturating packs (32 to 16 to 8 bits, then a byte shuffle within each 128-bit block) clamp
+// and interleave them: the same bytes, 20 instructions a vector where the shifts and ORs of
+// channel_bits took 28. Why they are the same: MINPS returns its second operand where either
+// is NaN, so Min(1, v) keeps a NaN, which truncates to 0x80000000 and saturates to 0, as
+// clamp01_nan_to_zero's 0 does; v > 1 (+inf too) becomes 1, as it does there; v < 0 (-inf
+// too) gives v * 255 + 0.5 < 0.5, which truncates to 0 or below (0x80000000 where it leaves
+// int32's range), and saturates to 0, as 0's 0.5 truncates to 0; v in [0, 1] takes the same
+// operations as channel_bits.
+HWY_INLINE hn::Vec<PixelTag> pack_rgba8_lanes(FloatVec red, FloatVec green, FloatVec blue,
+                                              FloatVec alpha) {
+#if HWY_ARCH_X86 && (HWY_TARGET <= HWY_AVX3 || HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_SSE4)
+  const FloatTag df;
+  const auto scaled = [&](FloatVec v) {  // Min is MINPS itself (Highway's x86 ops)
+    const FloatVec at_most_one = hn::Min(hn::Set(df, 1.0f), v);
+    return truncate_in_range(hn::Add(hn::Mul(at_most_one, hn::Set(df, 255.0f)), hn::Set(df, 0.5f)))
+        .raw;
+  };
+  // Each 128-bit block holds bytes r0 r1 r2 r3 g0 .. a3 of its four pixels after the packs.
+  const __m128i interleave = _mm_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+#if HWY_TARGET <= HWY_AVX3
+  const __m512i planar = _mm512_packus_epi16(_mm512_packus_epi32(scaled(red), scaled(green)),
+                                             _mm512_packus_epi32(scaled(blue), scaled(alpha)));
+  return hn::Vec<PixelTag>{_mm512_shuffle_epi8(planar, _mm512_broadcast_i32x4(interleave))};
+#elif HWY_TARGET == HWY_AVX2
+  const __m256i planar = _mm256_packus_epi16(_mm256_packus_epi32(scaled(red), scaled(green)),
+                                             _mm256_packus_epi32(scaled(blue), scaled(alpha)));
+  return hn::Vec<PixelTag>{_mm256_shuffle_epi8(planar, _mm256_broadcastsi128_si256(interleave))};
+#else
+  const __m128i planar = _mm_packus_epi16(_mm_packus_epi32(scaled(red), scaled(green)),
+                                          _mm_packus_epi32(scaled(blue), scaled(alpha)));
+  return hn::Vec<PixelTag>{_mm_shuffle_epi8(planar, interleave)};
+#endif
+#else
+  hn::Vec<PixelTag> packed = channel_bits(red);
+  packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(green), 8));
+  packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(blue), 16));
+  return hn::Or(packed, hn::ShiftLeftSame(channel_bits(alpha), 24));
+#endif
+}
+
 // interpolate (p0 c0 + p1 c1) + p2 c2 of each channel of the vertices' colours `color[k]`
 // with the perspective weights, then pack_rgba8.
 HWY_INLINE hn::Vec<PixelTag> gouraud_color(const FloatVec perspective[3],
                                            const FloatVec color[3][4]) {
-  const PixelTag du;
-  hn::Vec<PixelTag> packed = hn::Zero(du);
+  FloatVec value[4];
   for (int ch = 0; ch < 4; ++ch) {
-    const FloatVec value = hn::Add(
+    value[ch] = hn::Add(
         hn::Add(hn::Mul(perspective[0], color[0][ch]), hn::Mul(perspective[1], color[1][ch])),
         hn::Mul(perspective[2], color[2][ch]));
-    packed = hn::Or(packed, hn::ShiftLeftSame(channel_bits(value), 8 * ch));
   }
-  return packed;
+  return pack_rgba8_lanes(value[0], value[1], value[2], value[3]);
 }
 
 }  // namespace softgl::pipeline::HWY_NAMESPACE

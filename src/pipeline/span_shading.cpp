@@ -114,10 +114,7 @@ HWY_INLINE void phong_colors(const SpanState& state, std::uint8_t side_lit, bool
   FloatVec sum[K][3];
   lanes::light_sum_vectors<K>(lighting, side, point, normal, to_viewer, sum);
   for (std::size_t j = 0; j < K; ++j) {
-    packed[j] = hn::ShiftLeftSame(channel_bits(hn::Set(df, side.alpha)), 24);
-    for (int c = 0; c < 3; ++c) {
-      packed[j] = hn::Or(packed[j], hn::ShiftLeftSame(channel_bits(sum[j][c]), 8 * c));
-    }
+    packed[j] = pack_rgba8_lanes(sum[j][0], sum[j][1], sum[j][2], hn::Set(df, side.alpha));
   }
 }
 

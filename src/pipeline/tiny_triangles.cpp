@@ -590,9 +590,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     const FloatVec z0 = v[0].z, dz1 = hn::Sub(v[1].z, z0), dz2 = hn::Sub(v[2].z, z0);
     PixelVec flat = hn::Zero(du);
     if (shading == SpanShading::Flat) {
-      for (int ch = 0; ch < 4; ++ch) {
-        flat = hn::Or(flat, hn::ShiftLeftSame(channel_bits(flat_channel[ch]), 8 * ch));
-      }
+      flat = pack_rgba8_lanes(flat_channel[0], flat_channel[1], flat_channel[2], flat_channel[3]);
     }
     const FloatVec colors[3][4] = {{v[0].color[0], v[0].color[1], v[0].color[2], v[0].color[3]},
                                    {v[1].color[0], v[1].color[1], v[1].color[2], v[1].color[3]},

@@ -5,11 +5,13 @@
 // whose highlight the loop computes with its own exp and log, within 1/255, with the same
 // depth buffer and the same fragments.
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "draw_helpers.hpp"
 
@@ -184,29 +186,81 @@ TEST(SpanShading, SmallTrianglesMatchThePerFragmentPath) {
   }
 }
 
-TEST(SpanShading, ColoursOutsideTheUnitRangeAndNaNPackAsThePerFragmentPath) {
-  // Unlit vertex colours of NaN, infinities and values beyond [0, 1]: the loop's clamp
-  // (without a NaN test on x86, where MAXPS maps NaN to 0) must pack what pack_rgba8 packs.
+// Unlit vertex colours of NaN, infinities and values beyond [0, 1], which the loops pack
+// with their own clamps (pack_rgba8_lanes: saturating packs on x86): `triangles` drawn by
+// the loops must give the bytes pack_rgba8 gives on the per-fragment path.
+void expect_odd_colours_pack_as_the_per_fragment_path(Scene scene, const char* what) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  const float values[] = {nan, inf, -inf, -0.5f, 1.5f, 0.3f, -0.0f, 1.0f};
+  const float values[] = {nan, inf, -inf, -0.5f, 1.5f, 0.3f, -0.0f, 1.0f, 3e9f, -3e9f};
+  scene.state.lighting = false;
+  std::mt19937 rng(3);
+  for (glm::vec4& color : scene.vertices.colors) {
+    for (int c = 0; c < 4; ++c) color[c] = values[rng() % std::size(values)];
+  }
   for (const ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud}) {
-    Scene scene = random_lit_scene(11, shading);
-    scene.state.lighting = false;
-    std::mt19937 rng(3);
-    for (glm::vec4& color : scene.vertices.colors) {
-      for (int c = 0; c < 4; ++c) color[c] = values[rng() % std::size(values)];
-    }
+    SCOPED_TRACE(shading == ShadingModel::Flat ? "flat" : "Gouraud");
+    scene.state.shading = shading;
     DrawState per_fragment = scene.state;
     per_fragment.alpha_test = true;
     per_fragment.alpha_func = DepthFunc::Always;
     DrawStats fast_stats, slow_stats;
     const Framebuffer fast = draw_scene(scene.state, scene.vertices, fast_stats);
     const Framebuffer slow = draw_scene(per_fragment, scene.vertices, slow_stats);
-    ASSERT_GT(fast_stats.fragments_generated, 1000u);
+    ASSERT_GT(fast_stats.fragments_generated, 1000u) << what;
     const std::size_t n = std::size_t(fast.width()) * std::size_t(fast.height());
-    EXPECT_EQ(std::memcmp(fast.color_data(), slow.color_data(), n * 4), 0)
-        << (shading == ShadingModel::Flat ? "flat" : "Gouraud");
+    EXPECT_EQ(std::memcmp(fast.color_data(), slow.color_data(), n * 4), 0) << what;
+  }
+}
+
+// Triangles of one to six pixels a side, which the tiled draw's lanes prepare (their
+// fragments packed there, or records drawn by stamps).
+Scene tiny_unlit_scene() {
+  Scene scene = random_lit_scene(11, ShadingModel::Flat);
+  scene.state.viewport = {0, 0, 300, 200};
+  scene.state.projection = glm::mat4(1.0f);
+  scene.state.modelview = glm::mat4(1.0f);
+  scene.state.polygon_offset_fill = false;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  test::Vertices& v = scene.vertices;
+  v.positions.clear();
+  v.colors.clear();
+  v.normals.clear();
+  for (int t = 0; t < 3000; ++t) {
+    const float size = 1.0f + 5.0f * unit(rng);
+    const float x0 = 292.0f * unit(rng), y0 = 192.0f * unit(rng);
+    for (int k = 0; k < 3; ++k) {
+      const float px = x0 + size * unit(rng), py = y0 + size * unit(rng);
+      v.positions.emplace_back(px / 150.0f - 1.0f, py / 100.0f - 1.0f, 1.8f * unit(rng) - 0.9f,
+                               1.0f);
+      v.colors.emplace_back(0.0f);
+      v.normals.emplace_back(0.0f, 0.0f, 1.0f);
+    }
+  }
+  return scene;
+}
+
+TEST(SpanShading, ColoursOutsideTheUnitRangeAndNaNPackAsThePerFragmentPath) {
+  expect_odd_colours_pack_as_the_per_fragment_path(random_lit_scene(11, ShadingModel::Flat),
+                                                   "large triangles");
+  expect_odd_colours_pack_as_the_per_fragment_path(tiny_unlit_scene(), "tiny triangles");
+}
+
+// The same on every SIMD target the build compiled that the machine can execute: each has
+// its own packing (fragment_lanes-inl.hpp).
+TEST(SpanShading, EverySimdTargetPacksOddColoursAsThePerFragmentPath) {
+  struct BackToTheMachinesTargets {
+    ~BackToTheMachinesTargets() { hwy::SetSupportedTargetsForTest(0); }
+  } restore;
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t target : targets) {
+    SCOPED_TRACE(hwy::TargetName(target));
+    hwy::SetSupportedTargetsForTest(target);
+    expect_odd_colours_pack_as_the_per_fragment_path(random_lit_scene(11, ShadingModel::Flat),
+                                                     "large triangles");
+    expect_odd_colours_pack_as_the_per_fragment_path(tiny_unlit_scene(), "tiny triangles");
   }
 }
 
