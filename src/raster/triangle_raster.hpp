@@ -4,6 +4,7 @@
 // that triangles sharing an edge cover each pixel of it exactly once.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "raster/triangle_setup.hpp"
 
@@ -101,7 +102,7 @@ void for_each_covered_span(const TriangleSetup& t, const PixelRect& region, Span
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
   EdgeWalk walk(t, r);
   // The edges sorted once by the side they bound: no branch on it per row. A triangle has at
-  // most two of either kind; the missing ones bound nothing (a quotient of 2^62 that stays).
+  // most two of either kind; a missing one bounds nothing (a quotient of 2^62 that stays).
   RowQuotient left[2], right[2];
   for (RowQuotient* q : {&left[0], &left[1], &right[0], &right[1]}) q->quotient = 1ll << 62;
   int lefts = 0, rights = 0, along = -1;  // `along`: an edge with step_x 0, if any
@@ -112,16 +113,38 @@ void for_each_covered_span(const TriangleSetup& t, const PixelRect& region, Span
     if (walk.step_x[i] == 0) along = i;
   }
   const std::int64_t last = r.x1 - 1 - r.x0;  // the last column, counted from r.x0
-  for (int y = r.y0; y < r.y1; ++y) {
-    // The run [first, final], from r.x0.
-    const std::int64_t first = std::max({std::int64_t{0}, -left[0].quotient, -left[1].quotient});
-    std::int64_t final = std::min({last, right[0].quotient, right[1].quotient});
-    if (along >= 0 && walk.row[along] < 0) final = -1;  // an edge along the row, row outside
-    if (first <= final) {
-      span(y, r.x0 + static_cast<int>(first), r.x0 + static_cast<int>(final) + 1);
+  // An edge along the rows leaves every row or none: its value on the row (0 if there is
+  // none: never outside).
+  const std::int64_t along_row = along >= 0 ? walk.row[along] : 0;
+  const std::int64_t along_step = along >= 0 ? walk.step_y[along] : 0;
+  // The row loop with as many edges on each side as the triangle has (two on one side at
+  // most), in variables of their own: the arrays above, indexed at run time, stay in memory,
+  // and the missing edges' updates were a quarter of the loop's work.
+  const auto rows = [&](auto two_lefts, auto two_rights) {
+    RowQuotient left0 = left[0], left1 = left[1], right0 = right[0], right1 = right[1];
+    std::int64_t along_value = along_row;
+    for (int y = r.y0; y < r.y1; ++y) {
+      // The run [first, final], from r.x0.
+      std::int64_t first = std::max(std::int64_t{0}, -left0.quotient);
+      if constexpr (decltype(two_lefts)::value) first = std::max(first, -left1.quotient);
+      std::int64_t final = std::min(last, right0.quotient);
+      if constexpr (decltype(two_rights)::value) final = std::min(final, right1.quotient);
+      if (along_value < 0) final = -1;  // an edge along the row, the row outside it
+      if (first <= final) {
+        span(y, r.x0 + static_cast<int>(first), r.x0 + static_cast<int>(final) + 1);
+      }
+      along_value += along_step;
+      left0.next_row(), right0.next_row();
+      if constexpr (decltype(two_lefts)::value) left1.next_row();
+      if constexpr (decltype(two_rights)::value) right1.next_row();
     }
-    walk.next_row();
-    left[0].next_row(), left[1].next_row(), right[0].next_row(), right[1].next_row();
+  };
+  if (lefts == 2) {
+    rows(std::true_type{}, std::false_type{});
+  } else if (rights == 2) {
+    rows(std::false_type{}, std::true_type{});
+  } else {
+    rows(std::false_type{}, std::false_type{});
   }
 }
 
