@@ -73,8 +73,10 @@ struct PreparedFragment {
 struct PhongFragmentValues {
   float point[3] = {}, normal[3] = {};
 };
-// A triangle settles its fragments so when its candidate pixels are at most this many.
-inline constexpr int kMaxPreparedFragments = 4;
+// A triangle settles its fragments so when its candidate pixels are at most this many: 8, not
+// 4, since 2026-12-23 — a 16-byte fragment a covered pixel instead of a 224-byte record drawn
+// by stamps (docs/PERFORMANCE.md, the fourteenth slice).
+inline constexpr int kMaxPreparedFragments = 8;
 
 // Whether the draw's triangles can be prepared: the half-space rasterizer, the span loop's
 // shading, filled polygons, no culled faces shown.

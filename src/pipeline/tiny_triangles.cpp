@@ -215,34 +215,6 @@ HWY_INLINE Int32Vec bounded_difference(Int32Vec a, Int32Vec b) {
   return hn::Min(hn::Max(hn::Sub(a, b), hn::Set(di, -kBound)), hn::Set(di, kBound));
 }
 
-// The lanes' candidate pixel s (0..3) of a bounding box w pixels wide, in
-// for_each_covered_pixel's order (rows from the bottom, columns from the left): its column
-// and row from the box's first pixel. Only s < w h is a candidate (w h <= 4).
-HWY_INLINE void candidate_offset(int s, Int32Vec w, Int32Vec& column, Int32Vec& row) {
-  const Int32Tag di;
-  const Int32Vec zero = hn::Zero(di), one = hn::Set(di, 1);
-  const auto wider_than = [&](int k) { return hn::Gt(w, hn::Set(di, k)); };
-  switch (s) {
-    case 0:
-      column = zero;
-      row = zero;
-      return;
-    case 1:  // (1, 0), or (0, 1) in a column
-      column = hn::IfThenElseZero(wider_than(1), one);
-      row = hn::IfThenZeroElse(wider_than(1), one);
-      return;
-    case 2:  // (2, 0), (0, 1) of a 2-wide box, (0, 2) in a column
-      column = hn::IfThenElseZero(wider_than(2), hn::Set(di, 2));
-      row = hn::IfThenZeroElse(wider_than(2), hn::IfThenElse(wider_than(1), one, hn::Set(di, 2)));
-      return;
-    default:  // (3, 0), (1, 1) of a 2-wide box, (0, 3) in a column (a 3-wide box has 3)
-      column =
-          hn::IfThenElse(wider_than(3), hn::Set(di, 3), hn::IfThenElseZero(wider_than(1), one));
-      row = hn::IfThenZeroElse(wider_than(3), hn::IfThenElse(wider_than(1), one, hn::Set(di, 3)));
-      return;
-  }
-}
-
 // The PreparedTriangle records of the `prepared` lanes (prepare_triangle's span_shading_of,
 // span_geometry_of and edges; the fields a flat, Gouraud or front-side Phong triangle's
 // shading reads) into
@@ -547,19 +519,45 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     Int32Vec column[kMaxPreparedFragments], row[kMaxPreparedFragments];
     Int32Mask covered[kMaxPreparedFragments];
     Int32Vec edge_at_first[3];
-    for (int s = 0; s < kMaxPreparedFragments; ++s) {
-      candidate_offset(s, box_w, column[s], row[s]);
-      const Int32Vec px =
-          hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(hn::Add(box_x0, column[s])), half);
-      const Int32Vec py =
-          hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(hn::Add(box_y0, row[s])), half);
-      covered[s] = hn::AndNot(large, hn::And(drawn, hn::Lt(hn::Set(di, s), candidates)));
+    {
+      // E_i = a (px - x_i) + b (py - y_i) at the box's first centre: the setup's a px + b py +
+      // c, exactly; the next candidates' by steps of a (a column) and b (a row) times a
+      // pixel's subpixels, exact too for the triangles the lanes settle (kMaxExtent).
+      const Int32Vec px = hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(box_x0), half);
+      const Int32Vec py = hn::Add(hn::ShiftLeft<raster::kSubpixelBits>(box_y0), half);
+      Int32Vec edge[3], edge_row[3], column_step[3], row_step[3];
       for (int i = 0; i < 3; ++i) {
-        // E_i = a (px - x_i) + b (py - y_i): the setup's a px + b py + c, exactly.
-        const Int32Vec e = hn::Add(hn::Mul(edge_a[i], bounded_difference(px, x[i])),
+        edge_at_first[i] = hn::Add(hn::Mul(edge_a[i], bounded_difference(px, x[i])),
                                    hn::Mul(edge_b[i], bounded_difference(py, y[i])));
-        if (s == 0) edge_at_first[i] = e;
-        covered[s] = hn::AndNot(hn::Lt(hn::Add(e, bias[i]), zero), covered[s]);
+        edge[i] = edge_row[i] = hn::Add(edge_at_first[i], bias[i]);
+        column_step[i] = hn::ShiftLeft<raster::kSubpixelBits>(edge_a[i]);
+        row_step[i] = hn::ShiftLeft<raster::kSubpixelBits>(edge_b[i]);
+      }
+      // Candidates past the fourth only where a lane has them: testing all eight in every
+      // vector made the bunny's one-thread Gouraud frame 2.5% slower than before, 0.5% so.
+      constexpr int kMostCandidates = 4;
+      const int tested =
+          hn::AllFalse(
+              di,
+              hn::AndNot(large, hn::And(drawn, hn::Gt(candidates, hn::Set(di, kMostCandidates)))))
+              ? kMostCandidates
+              : kMaxPreparedFragments;
+      for (int s = tested; s < kMaxPreparedFragments; ++s) covered[s] = none;
+      for (int s = 0; s < tested; ++s) {
+        if (s == 0) {
+          column[s] = row[s] = zero;
+        } else {  // the next candidate (for_each_covered_pixel's order: columns, then rows)
+          column[s] = hn::Add(column[s - 1], one);
+          const Int32Mask wraps = hn::Eq(column[s], box_w);
+          column[s] = hn::IfThenZeroElse(wraps, column[s]);
+          row[s] = hn::IfThenElse(wraps, hn::Add(row[s - 1], one), row[s - 1]);
+          for (int i = 0; i < 3; ++i) {
+            edge_row[i] = hn::IfThenElse(wraps, hn::Add(edge_row[i], row_step[i]), edge_row[i]);
+            edge[i] = hn::IfThenElse(wraps, edge_row[i], hn::Add(edge[i], column_step[i]));
+          }
+        }
+        covered[s] = hn::AndNot(large, hn::And(drawn, hn::Lt(hn::Set(di, s), candidates)));
+        for (int i = 0; i < 3; ++i) covered[s] = hn::AndNot(hn::Lt(edge[i], zero), covered[s]);
       }
     }
     FloatVec base[3], step_x[3], step_y[3];
