@@ -1,5 +1,9 @@
 #pragma once
 // Small helpers to push raw vertex data through softgl::draw in tests.
+#include <gtest/gtest.h>
+#include <hwy/targets.h>
+
+#include <cstdint>
 #include <vector>
 
 #include "softgl/pipeline.hpp"
@@ -34,6 +38,23 @@ inline DrawState ndc_state(const Framebuffer& fb) {
   DrawState s;
   s.viewport = {0, 0, fb.width(), fb.height()};
   return s;
+}
+
+// body() once on each SIMD target the build compiled that the machine can execute (AVX-512,
+// AVX2, SSE4, ...), each as the only one Highway's dispatch may pick; the machine's own
+// choice restored after, however the body ends.
+template <class Body>
+void for_each_simd_target(const Body& body) {
+  struct BackToTheMachinesTargets {
+    ~BackToTheMachinesTargets() { hwy::SetSupportedTargetsForTest(0); }
+  } restore;
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t target : targets) {
+    SCOPED_TRACE(hwy::TargetName(target));
+    hwy::SetSupportedTargetsForTest(target);
+    body();
+  }
 }
 
 inline std::size_t count_pixels_not(const Framebuffer& fb, std::uint32_t background) {

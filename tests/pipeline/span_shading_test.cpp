@@ -5,13 +5,11 @@
 // whose highlight the loop computes with its own exp and log, within 1/255, with the same
 // depth buffer and the same fragments.
 #include <gtest/gtest.h>
-#include <hwy/targets.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <random>
-#include <vector>
 
 #include "draw_helpers.hpp"
 
@@ -250,18 +248,11 @@ TEST(SpanShading, ColoursOutsideTheUnitRangeAndNaNPackAsThePerFragmentPath) {
 // The same on every SIMD target the build compiled that the machine can execute: each has
 // its own packing (fragment_lanes-inl.hpp).
 TEST(SpanShading, EverySimdTargetPacksOddColoursAsThePerFragmentPath) {
-  struct BackToTheMachinesTargets {
-    ~BackToTheMachinesTargets() { hwy::SetSupportedTargetsForTest(0); }
-  } restore;
-  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  ASSERT_FALSE(targets.empty());
-  for (const std::int64_t target : targets) {
-    SCOPED_TRACE(hwy::TargetName(target));
-    hwy::SetSupportedTargetsForTest(target);
+  test::for_each_simd_target([] {
     expect_odd_colours_pack_as_the_per_fragment_path(random_lit_scene(11, ShadingModel::Flat),
                                                      "large triangles");
     expect_odd_colours_pack_as_the_per_fragment_path(tiny_unlit_scene(), "tiny triangles");
-  }
+  });
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 // lines, large points, polygon modes, blending, depth, scissor, fog, textures,
 // flat/Gouraud/Phong. `make test-tsan` runs these under ThreadSanitizer.
 #include <gtest/gtest.h>
-#include <hwy/targets.h>
 
 #include <algorithm>
 #include <cstring>
@@ -498,18 +497,11 @@ TEST(Threads, PhongPixelsLitAcrossTrianglesAreTheSerialLoops) {
 // lanes (their loads of four fields, block by block, differ with the lane count), the span
 // loop and the Phong queue's batches.
 TEST(Threads, EverySimdTargetDrawsTheSerialLoops) {
-  struct BackToTheMachinesTargets {
-    ~BackToTheMachinesTargets() { hwy::SetSupportedTargetsForTest(0); }
-  } restore;
-  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  ASSERT_FALSE(targets.empty());
-  for (const std::int64_t target : targets) {
-    SCOPED_TRACE(hwy::TargetName(target));
-    hwy::SetSupportedTargetsForTest(target);
+  test::for_each_simd_target([] {
     expect_tiles_draw_the_serial_loops(tiny_lanes_scene, 4, 300);
     expect_tiles_draw_the_serial_loops(tiny_lanes_indexed_scene, 5, 300);
     expect_tiles_draw_the_serial_loops(phong_scene, 4, 2000);
-  }
+  });
 }
 
 TEST(Threads, ClearsDeferredBetweenDrawsAreTheSameOnEveryThreadCount) {
