@@ -12,6 +12,7 @@
 
 #include <hwy/highway.h>
 
+#include <cstddef>
 #include <cstdint>
 
 #include "pipeline/span_shading.hpp"
@@ -28,6 +29,29 @@ using Int32Tag = hn::Rebind<std::int32_t, FloatTag>;
 using PixelTag = hn::Rebind<std::uint32_t, FloatTag>;
 using FloatVec = hn::Vec<FloatTag>;
 using FloatMask = hn::Mask<FloatTag>;
+
+// The lanes of `m` loaded from p[0 .. lanes - 1], the others 0, without reading the others:
+// the span loop's blocks at a tile's edge hold pixels of the next tile, which another thread
+// may be writing. AVX2 and AVX-512 load with masks (unaligned); Highway 1.0.3's MaskedLoad
+// on the targets below them loads the whole vector with an aligned load instead, which read
+// those pixels, and faulted where a row of a framebuffer of odd width left a block
+// misaligned (UBSan, SSE4, 173 pixels a row): there the masked lanes are read one by one.
+template <class D>
+HWY_INLINE hn::Vec<D> masked_load_lanes(hn::Mask<D> m, D d, const hn::TFromD<D>* HWY_RESTRICT p) {
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
+  return hn::MaskedLoad(m, d, p);
+#else
+  using T = hn::TFromD<D>;
+  const hn::RebindToUnsigned<D> du;
+  HWY_ALIGN hn::TFromD<decltype(du)> in_mask[hn::MaxLanes(d)];
+  hn::Store(hn::VecFromMask(du, hn::RebindMask(du, m)), du, in_mask);
+  HWY_ALIGN T lanes[hn::MaxLanes(d)] = {};
+  for (std::size_t i = 0; i < hn::Lanes(d); ++i) {
+    if (in_mask[i] != 0) lanes[i] = p[i];
+  }
+  return hn::Load(d, lanes);
+#endif
+}
 
 // depth_passes' quantisation of clamped depths, in double: round(z * steps) * (1 / steps),
 // on a vector of floats whose doubles fill one vector (half a float vector, or one lane).

@@ -343,7 +343,7 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
   if (state.depth_test) {
     const FloatVec quantised = lane_depth(state, c, screen);
     const FloatVec stored =
-        whole_block ? hn::LoadU(df, depth_row + x) : hn::MaskedLoad(covered, df, depth_row + x);
+        whole_block ? hn::LoadU(df, depth_row + x) : masked_load_lanes(covered, df, depth_row + x);
     pass = hn::And(covered, depth_test_mask(state.depth_func, quantised, stored));
     if (state.depth_write && whole_block) {
       hn::StoreU(hn::IfThenElse(pass, quantised, stored), df, depth_row + x);
@@ -370,7 +370,7 @@ HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t
       return hn::CountTrue(df, pass);
     }
     if (state.write_mask != 0xFFFFFFFFu) {
-      const hn::Vec<PixelTag> old = hn::MaskedLoad(write, du, color_row + x);
+      const hn::Vec<PixelTag> old = masked_load_lanes(write, du, color_row + x);
       packed = hn::Or(hn::AndNot(c.write_mask, old), hn::And(packed, c.write_mask));
     }
     hn::BlendedStore(packed, write, du, color_row + x);
