@@ -536,10 +536,9 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
       // Candidates past the fourth only where a lane has them: testing all eight in every
       // vector made the bunny's one-thread Gouraud frame 2.5% slower than before, 0.5% so.
       constexpr int kMostCandidates = 4;
+      const Int32Mask tiny = hn::AndNot(large, drawn);
       const int tested =
-          hn::AllFalse(
-              di,
-              hn::AndNot(large, hn::And(drawn, hn::Gt(candidates, hn::Set(di, kMostCandidates)))))
+          hn::AllFalse(di, hn::And(tiny, hn::Gt(candidates, hn::Set(di, kMostCandidates))))
               ? kMostCandidates
               : kMaxPreparedFragments;
       for (int s = tested; s < kMaxPreparedFragments; ++s) covered[s] = none;
@@ -556,7 +555,7 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
             edge[i] = hn::IfThenElse(wraps, edge_row[i], hn::Add(edge[i], column_step[i]));
           }
         }
-        covered[s] = hn::AndNot(large, hn::And(drawn, hn::Lt(hn::Set(di, s), candidates)));
+        covered[s] = hn::And(tiny, hn::Lt(hn::Set(di, s), candidates));
         for (int i = 0; i < 3; ++i) covered[s] = hn::AndNot(hn::Lt(edge[i], zero), covered[s]);
       }
     }

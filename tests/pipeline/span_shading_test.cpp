@@ -121,6 +121,19 @@ TEST(SpanShading, MatchesThePerFragmentPath) {
   }
 }
 
+// random_lit_scene's state on a 300 x 200 target with clip = eye coordinates (each vertex
+// chooses its own w) and no polygon offset, and no vertices yet: for scenes of small triangles
+// placed in pixels.
+Scene small_triangles_state(std::uint32_t seed, ShadingModel shading) {
+  Scene scene = random_lit_scene(seed, shading);
+  scene.state.viewport = {0, 0, 300, 200};
+  scene.state.projection = glm::mat4(1.0f);
+  scene.state.modelview = glm::mat4(1.0f);
+  scene.state.polygon_offset_fill = false;
+  scene.vertices = {};
+  return scene;
+}
+
 // Small triangles, which the loop draws by stamps (4 x 4 or 8 x 2 pixels with 16 lanes,
 // 4 x 2 or 8 x 1 with 8, whichever takes fewer over the triangle's box) where the stamps lie
 // in the tile, else by rows: wide and low, tall and narrow, and about square ones of up to
@@ -133,17 +146,10 @@ TEST(SpanShading, SmallTrianglesMatchThePerFragmentPath) {
     std::size_t fragments = 0;
     for (std::uint32_t seed = 0; seed < 6; ++seed) {
       SCOPED_TRACE(seed);
-      Scene scene = random_lit_scene(seed, shading);
-      scene.state.viewport = {0, 0, 300, 200};
-      scene.state.projection = glm::mat4(1.0f);  // clip = eye: w chosen per vertex below
-      scene.state.modelview = glm::mat4(1.0f);
-      scene.state.polygon_offset_fill = false;
+      Scene scene = small_triangles_state(seed, shading);
       std::mt19937 rng(seed * 7919u + 1u);
       std::uniform_real_distribution<float> unit(0.0f, 1.0f);
       test::Vertices& v = scene.vertices;
-      v.positions.clear();
-      v.colors.clear();
-      v.normals.clear();
       for (int t = 0; t < 600; ++t) {
         const int kind = t % 3;  // wide, tall, about square
         const float w_box = kind == 1 ? 1.0f + 2.0f * unit(rng) : 1.0f + 15.0f * unit(rng);
@@ -214,17 +220,10 @@ void expect_odd_colours_pack_as_the_per_fragment_path(Scene scene, const char* w
 // Triangles of one to six pixels a side, which the tiled draw's lanes prepare (their
 // fragments packed there, or records drawn by stamps).
 Scene tiny_unlit_scene() {
-  Scene scene = random_lit_scene(11, ShadingModel::Flat);
-  scene.state.viewport = {0, 0, 300, 200};
-  scene.state.projection = glm::mat4(1.0f);
-  scene.state.modelview = glm::mat4(1.0f);
-  scene.state.polygon_offset_fill = false;
+  Scene scene = small_triangles_state(11, ShadingModel::Flat);
   std::mt19937 rng(17);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   test::Vertices& v = scene.vertices;
-  v.positions.clear();
-  v.colors.clear();
-  v.normals.clear();
   for (int t = 0; t < 3000; ++t) {
     const float size = 1.0f + 5.0f * unit(rng);
     const float x0 = 292.0f * unit(rng), y0 = 192.0f * unit(rng);
