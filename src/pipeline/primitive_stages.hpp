@@ -48,12 +48,15 @@ static_assert(sizeof(PreparedTriangle) <= 224, "a prepared triangle in 3.5 cache
 
 // Asks for the record's lines ahead of its use: a tile's records are scattered through its
 // chunks' arrays (tiled_draw.cpp), written long before, and miss the cache unless asked for
-// early. A tile asks kPrefetchAhead records ahead: about the time of drawing a small triangle.
-inline constexpr std::size_t kPrefetchAhead = 4;
+// early. Into the first-level cache (kLocality 3, prefetcht0) or the second (2, prefetcht1).
+// A tile asks for its records in two steps (tiled_draw.cpp): kFarAhead bin entries ahead of
+// their use into the second level, then a run's records into the first as the run begins.
+inline constexpr std::size_t kFarAhead = 64;
+template <int kLocality = 3>
 inline void prefetch_prepared_triangle(const PreparedTriangle& record) {
   const char* bytes = reinterpret_cast<const char*>(&record);
   for (std::size_t offset = 0; offset < sizeof(PreparedTriangle); offset += 64) {
-    __builtin_prefetch(bytes + offset);
+    __builtin_prefetch(bytes + offset, 0, kLocality);
   }
 }
 

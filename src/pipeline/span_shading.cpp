@@ -697,7 +697,6 @@ HWY_INLINE std::size_t shade_small_records_as(const SpanState& state,
   for (; k < count; ++k) {
     const PreparedTriangle& r = *records[k];
     if (!r.small || r.span.shading != kShading) break;
-    if (k + kPrefetchAhead < count) prefetch_prepared_triangle(*records[k + kPrefetchAhead]);
     // draw_prepared_triangle's edges and raster::EdgeWalk at the box's first centre: exact in
     // 32 bits for a small triangle (SmallTriangleEdges).
     const PixelRect box = raster::intersect(r.bounds, writable);

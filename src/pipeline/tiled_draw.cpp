@@ -610,17 +610,25 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
     t.keep_phong_queue = true;
     for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
       const std::vector<std::uint32_t>& bin = bins.bin(chunk, tile);
+      // The entries before `asked_far` have had their records asked for into the second-level
+      // cache (prefetch_prepared_triangle).
+      std::size_t asked_far = 0;
       for (std::size_t k = 0; k < bin.size(); ++k) {
         const std::uint32_t entry = bin[k];
-        if (k + kPrefetchAhead < bin.size() && (bin[k + kPrefetchAhead] & kRecordBit)) {
-          prefetch_prepared_triangle(records[chunk][bin[k + kPrefetchAhead] & ~kRecordBit]);
+        for (const std::size_t end = std::min(k + kFarAhead, bin.size()); asked_far < end;
+             ++asked_far) {
+          if (bin[asked_far] & kRecordBit) {
+            prefetch_prepared_triangle<2>(records[chunk][bin[asked_far] & ~kRecordBit]);
+          }
         }
         if (entry & kRecordBit) {
-          // The run of record entries from here: its small triangles in one call each stretch.
+          // The run of record entries from here: its small triangles in one call each stretch,
+          // their records asked for into the first-level cache first.
           const PreparedTriangle* run[kRecordRun];
           std::size_t n = 0;
           for (; n < kRecordRun && k + n < bin.size() && (bin[k + n] & kRecordBit); ++n) {
             run[n] = &records[chunk][bin[k + n] & ~kRecordBit];
+            prefetch_prepared_triangle(*run[n]);
           }
           for (std::size_t drawn = 0; drawn < n;) {
             drawn += draw_prepared_small_triangles(t, run + drawn, n - drawn);
