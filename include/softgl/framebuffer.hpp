@@ -23,6 +23,13 @@ struct PendingClear {
   bool any() const { return color || depth; }
 };
 
+// The tiles a tiled draw splits the buffer into: `width` x `height` pixels each, from (0, 0)
+// row by row.
+struct TileShape {
+  int width = 0, height = 0;
+  bool operator==(const TileShape&) const = default;
+};
+
 class Framebuffer {
  public:
   // The largest width or height accepted (GL_MAX_VIEWPORT_DIMS of many drivers); larger sizes
@@ -64,17 +71,18 @@ class Framebuffer {
   // The pending whole-buffer clear, no longer pending: the caller writes it (apply_clear) to
   // every pixel. Depth left pending in tiles (defer_depth_clear) stays.
   PendingClear take_pending_clear();
-  // The tiles, of `tile_size` pixels from (0, 0) row by row, whose depth a tiled draw left
+  // The tiles, of shape `tiles_shape`, whose depth a tiled draw left
   // to be cleared to *value: their non-zero entries, swapped into `tiles` (its old contents
   // are dropped, its memory kept for the next hand-over). Taken: the caller clears them, or
   // gives them back. `tiles` comes back empty when none are (tiles of another size are
   // written first).
-  void take_deferred_depth_tiles(int tile_size, float* value, std::vector<std::uint8_t>& tiles);
+  void take_deferred_depth_tiles(TileShape tiles_shape, float* value,
+                                 std::vector<std::uint8_t>& tiles);
   // Records that the depth of the tiles `tiles` marks (as take_deferred_depth_tiles hands
   // them out) is still to be cleared to `value`; nothing else of the depth may be pending.
   // Swapped in: `tiles` gets the framebuffer's spare memory back, so a draw loop allocates
   // nothing once warm.
-  void defer_depth_clear(int tile_size, float value, std::vector<std::uint8_t>& tiles);
+  void defer_depth_clear(TileShape tiles_shape, float value, std::vector<std::uint8_t>& tiles);
   // Writes `clear` to the pixels of `rect` (inside the buffer).
   void apply_clear(const PendingClear& clear, const PixelRect& rect) const;
   // Writes every pending clear. The GL layer writes the colour where OSMesa's user reads
@@ -151,7 +159,7 @@ class Framebuffer {
   mutable PendingClear pending_;
   // defer_depth_clear's tiles (empty: none), their size and depth value.
   mutable std::vector<std::uint8_t> deferred_depth_tiles_;
-  int deferred_tile_size_ = 0;
+  TileShape deferred_tile_shape_;
   float deferred_depth_value_ = 1.0f;
 };
 

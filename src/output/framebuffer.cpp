@@ -54,7 +54,7 @@ Framebuffer::Framebuffer(const Framebuffer& other)
       fragment_counts_(other.fragment_counts_),
       pending_(other.pending_),
       deferred_depth_tiles_(other.deferred_depth_tiles_),
-      deferred_tile_size_(other.deferred_tile_size_),
+      deferred_tile_shape_(other.deferred_tile_shape_),
       deferred_depth_value_(other.deferred_depth_value_) {
   // A copy always owns its pixels, packed: copying an external buffer's view would alias it.
   for (int y = 0; y < height_; ++y) {
@@ -115,21 +115,23 @@ void Framebuffer::write_pending_depth_clear() const {
   }
   clear.depth = true;
   clear.depth_value = deferred_depth_value_;
-  const int size = deferred_tile_size_, columns = (width_ + size - 1) / size;
+  const auto [tile_width, tile_height] = deferred_tile_shape_;
+  const int columns = (width_ + tile_width - 1) / tile_width;
   for (std::size_t tile = 0; tile < deferred_depth_tiles_.size(); ++tile) {
     if (deferred_depth_tiles_[tile] == 0) continue;
-    const int x0 = static_cast<int>(tile) % columns * size;
-    const int y0 = static_cast<int>(tile) / columns * size;
-    apply_clear(clear, {x0, y0, std::min(x0 + size, width_), std::min(y0 + size, height_)});
+    const int x0 = static_cast<int>(tile) % columns * tile_width;
+    const int y0 = static_cast<int>(tile) / columns * tile_height;
+    apply_clear(clear,
+                {x0, y0, std::min(x0 + tile_width, width_), std::min(y0 + tile_height, height_)});
   }
   deferred_depth_tiles_.clear();
 }
 
-void Framebuffer::take_deferred_depth_tiles(int tile_size, float* value,
+void Framebuffer::take_deferred_depth_tiles(TileShape tiles_shape, float* value,
                                             std::vector<std::uint8_t>& tiles) {
   tiles.clear();
   if (deferred_depth_tiles_.empty()) return;
-  if (tile_size != deferred_tile_size_) {
+  if (tiles_shape != deferred_tile_shape_) {
     resolve_pending_depth_clear();
     return;
   }
@@ -137,19 +139,23 @@ void Framebuffer::take_deferred_depth_tiles(int tile_size, float* value,
   tiles.swap(deferred_depth_tiles_);
 }
 
-void Framebuffer::defer_depth_clear(int tile_size, float value, std::vector<std::uint8_t>& tiles) {
-  if (tile_size <= 0 || pending_.depth || !deferred_depth_tiles_.empty()) {
+void Framebuffer::defer_depth_clear(TileShape tiles_shape, float value,
+                                    std::vector<std::uint8_t>& tiles) {
+  if (tiles_shape.width <= 0 || tiles_shape.height <= 0) {
+    throw Error("framebuffer: deferred depth tiles of no size");
+  }
+  if (pending_.depth || !deferred_depth_tiles_.empty()) {
     throw Error("framebuffer: a depth clear deferred over a pending one");
   }
-  const int columns = (width_ + tile_size - 1) / tile_size;
-  const int rows = (height_ + tile_size - 1) / tile_size;
+  const int columns = (width_ + tiles_shape.width - 1) / tiles_shape.width;
+  const int rows = (height_ + tiles_shape.height - 1) / tiles_shape.height;
   if (tiles.size() != static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows)) {
     throw Error("framebuffer: deferred depth tiles do not match the buffer");
   }
   if (std::none_of(tiles.begin(), tiles.end(), [](std::uint8_t t) { return t != 0; })) return;
   deferred_depth_tiles_.swap(tiles);
   tiles.clear();
-  deferred_tile_size_ = tile_size;
+  deferred_tile_shape_ = tiles_shape;
   deferred_depth_value_ = value;
 }
 

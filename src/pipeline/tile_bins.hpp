@@ -13,10 +13,16 @@
 
 namespace softgl::pipeline {
 
-// 128: measured against 64 (1920x1080, 2 threads) 25.7 -> 21.8 ms on the layers, the others
-// equal or better: a tile's rows are 8 blocks of 16 lanes, not 4, for the per-row and
-// per-triangle work to spread over; its colour and depth (128 KB) still fit the L2 cache.
-inline constexpr int kTileSize = 128;  // pixels a side
+// Wide tiles: a tile's rows are 16 blocks of 16 lanes, for the per-row and per-triangle work
+// (block constants, row runs, a record's edges) to spread over, and its colour and depth
+// (256 KB) still fit the second-level cache (1 MB on the Zen 5 machine). 128 x 128 had beaten
+// 64 x 64 (the layers, two threads: 25.7 -> 21.8 ms); 256 x 128 against 128 x 128, round
+// robins of frame_bench at 1920x1080, median of the rounds' ratios of the fastest frames:
+// sphere_6k Gouraud one thread 0.967-0.974, two 0.977, flat 0.975; the layers 0.954,
+// sphere_1m 0.983, the dragon 0.987, the bunny Gouraud two threads 0.981-0.986, one 0.993,
+// flat 0.981, but its Phong 1.012-1.015; tiny_1m equal. 64 x 64 lost 5-7%, 256 x 256 and
+// 512 x 64 won on one scene and lost on another, 512 x 128 lost on sphere_6k Phong (+3%).
+inline constexpr int kTileWidth = 256, kTileHeight = 128;  // pixels
 
 // 4096, not 16384: the bunny's 69,666 primitives made 5 chunks, 3 for one thread and 1.25
 // for the other, and sphere_6k's 6,240 one chunk, so one thread binned them all (sphere_6k,
@@ -28,14 +34,14 @@ struct TileGrid {
   int columns = 0, rows = 0;
 
   static TileGrid over(const PixelRect& area) {
-    return {area, (area.x1 - area.x0 + kTileSize - 1) / kTileSize,
-            (area.y1 - area.y0 + kTileSize - 1) / kTileSize};
+    return {area, (area.x1 - area.x0 + kTileWidth - 1) / kTileWidth,
+            (area.y1 - area.y0 + kTileHeight - 1) / kTileHeight};
   }
   std::size_t count() const { return static_cast<std::size_t>(columns) * rows; }
   PixelRect tile(int index) const {
     const int tx = index % columns, ty = index / columns;
-    const int x0 = area.x0 + tx * kTileSize, y0 = area.y0 + ty * kTileSize;
-    return {x0, y0, std::min(x0 + kTileSize, area.x1), std::min(y0 + kTileSize, area.y1)};
+    const int x0 = area.x0 + tx * kTileWidth, y0 = area.y0 + ty * kTileHeight;
+    return {x0, y0, std::min(x0 + kTileWidth, area.x1), std::min(y0 + kTileHeight, area.y1)};
   }
 };
 
@@ -51,10 +57,10 @@ struct TileRange {
 // The tiles that pixels `bounds` (inside the grid's area) fall in.
 inline TileRange tiles_of_bounds(const TileGrid& grid, const PixelRect& bounds) {
   const PixelRect& a = grid.area;
-  return {(bounds.x0 - a.x0) / kTileSize,
-          (bounds.y0 - a.y0) / kTileSize,
-          (bounds.x1 - 1 - a.x0) / kTileSize + 1,
-          (bounds.y1 - 1 - a.y0) / kTileSize + 1,
+  return {(bounds.x0 - a.x0) / kTileWidth,
+          (bounds.y0 - a.y0) / kTileHeight,
+          (bounds.x1 - 1 - a.x0) / kTileWidth + 1,
+          (bounds.y1 - 1 - a.y0) / kTileHeight + 1,
           false,
           false};
 }

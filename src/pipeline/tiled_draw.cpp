@@ -574,7 +574,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       depth_value = clear.depth_value;
       clear.depth = false;
     } else {
-      ctx.target.take_deferred_depth_tiles(kTileSize, &depth_value, depth_tiles);
+      ctx.target.take_deferred_depth_tiles({kTileWidth, kTileHeight}, &depth_value, depth_tiles);
     }
   } else {
     ctx.target.resolve_pending_clear();
@@ -661,7 +661,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   });
 
   if (!depth_tiles.empty()) {
-    ctx.target.defer_depth_clear(kTileSize, depth_value, depth_tiles);
+    ctx.target.defer_depth_clear({kTileWidth, kTileHeight}, depth_value, depth_tiles);
   }
   for (const DrawStats& s : chunk_stats) ctx.stats += s;
   for (const DrawStats& s : tile_stats) ctx.stats += s;

@@ -198,12 +198,12 @@ TEST(Framebuffer, DeferredDepthTilesAreWrittenWhenTheDepthIsLookedAt) {
   Framebuffer fb(5, 3);
   fb.clear_depth(0.5f, PixelRect{0, 0, 5, 2});  // scissored: written now
   std::vector<std::uint8_t> tiles{0, 1, 0, 0, 0, 1};
-  fb.defer_depth_clear(2, 0.75f, tiles);
+  fb.defer_depth_clear({2, 2}, 0.75f, tiles);
   EXPECT_TRUE(tiles.empty()) << "swapped in: the caller gets spare memory back";
   EXPECT_TRUE(fb.has_pending_clear());
   EXPECT_FALSE(fb.has_pending_color_clear());
   tiles = {0, 0, 1, 0, 0, 0};
-  EXPECT_THROW(fb.defer_depth_clear(2, 0.1f, tiles), Error) << "over a pending one";
+  EXPECT_THROW(fb.defer_depth_clear({2, 2}, 0.1f, tiles), Error) << "over a pending one";
   const Framebuffer copy = fb;
   for (int y = 0; y < 3; ++y) {
     for (int x = 0; x < 5; ++x) {
@@ -217,15 +217,15 @@ TEST(Framebuffer, DeferredDepthTilesAreWrittenWhenTheDepthIsLookedAt) {
 
   // Taken by a draw of the same tiles; another size writes them first.
   tiles = {1, 0, 0, 0, 0, 0};
-  fb.defer_depth_clear(2, 0.25f, tiles);
+  fb.defer_depth_clear({2, 2}, 0.25f, tiles);
   float value = 0.0f;
   tiles = {9};
-  fb.take_deferred_depth_tiles(3, &value, tiles);
+  fb.take_deferred_depth_tiles({3, 3}, &value, tiles);
   EXPECT_TRUE(tiles.empty());
   EXPECT_EQ(fb.depth_data()[0], 0.25f) << "written, not lost";
   tiles = {0, 0, 1, 0, 0, 0};
-  fb.defer_depth_clear(2, 0.125f, tiles);
-  fb.take_deferred_depth_tiles(2, &value, tiles);
+  fb.defer_depth_clear({2, 2}, 0.125f, tiles);
+  fb.take_deferred_depth_tiles({2, 2}, &value, tiles);
   EXPECT_EQ(tiles, (std::vector<std::uint8_t>{0, 0, 1, 0, 0, 0}));
   EXPECT_EQ(value, 0.125f);
   EXPECT_FALSE(fb.has_pending_clear());
@@ -233,17 +233,36 @@ TEST(Framebuffer, DeferredDepthTilesAreWrittenWhenTheDepthIsLookedAt) {
 
   // A whole clear covers deferred tiles, whether written or taken.
   tiles.assign(6, 1);
-  fb.defer_depth_clear(2, 0.125f, tiles);
+  fb.defer_depth_clear({2, 2}, 0.125f, tiles);
   fb.clear_depth(0.875f);
   EXPECT_EQ(fb.depth(0, 0), 0.875f);
   tiles.assign(6, 1);
-  fb.defer_depth_clear(2, 0.125f, tiles);
+  fb.defer_depth_clear({2, 2}, 0.125f, tiles);
   fb.clear_depth(0.625f);
   const PendingClear taken = fb.take_pending_clear();
   EXPECT_TRUE(taken.depth);
   EXPECT_FALSE(fb.has_pending_clear()) << "the taken clear covers the deferred tiles";
   tiles.assign(5, 1);
-  EXPECT_THROW(fb.defer_depth_clear(2, 0.1f, tiles), Error);
+  EXPECT_THROW(fb.defer_depth_clear({2, 2}, 0.1f, tiles), Error);
+  tiles.assign(6, 1);
+  EXPECT_THROW(fb.defer_depth_clear({0, 2}, 0.1f, tiles), Error) << "tiles of no width";
+}
+
+TEST(Framebuffer, DeferredDepthTilesMayBeWiderThanTall) {
+  // 5 x 3 pixels in tiles of 4 x 2 (the tiled draw's are wider than tall): 2 x 2 tiles.
+  Framebuffer fb(5, 3);
+  std::vector<std::uint8_t> tiles{1, 0, 0, 1};
+  fb.defer_depth_clear({4, 2}, 0.25f, tiles);
+  float value = 0.0f;
+  tiles.clear();
+  fb.take_deferred_depth_tiles({2, 4}, &value, tiles);  // another shape: written first
+  EXPECT_TRUE(tiles.empty());
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 5; ++x) {
+      const bool deferred = (x < 4 && y < 2) || (x == 4 && y == 2);
+      EXPECT_EQ(fb.depth(x, y), deferred ? 0.25f : 1.0f) << x << ", " << y;
+    }
+  }
 }
 
 }  // namespace

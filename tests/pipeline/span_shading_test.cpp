@@ -12,6 +12,7 @@
 #include <random>
 
 #include "draw_helpers.hpp"
+#include "pipeline/tile_bins.hpp"
 
 namespace softgl {
 namespace {
@@ -137,8 +138,8 @@ Scene small_triangles_state(std::uint32_t seed, ShadingModel shading) {
 // Small triangles, which the loop draws by stamps (4 x 4 or 8 x 2 pixels with 16 lanes,
 // 4 x 2 or 8 x 1 with 8, whichever takes fewer over the triangle's box) where the stamps lie
 // in the tile, else by rows: wide and low, tall and narrow, and about square ones of up to
-// 16 pixels a side at random depths and w, many across the edges of the 128-pixel tiles,
-// against the per-fragment path as above.
+// 16 pixels a side at random depths and w, many across the edges of the tiles
+// (pipeline::kTileWidth, kTileHeight), against the per-fragment path as above.
 TEST(SpanShading, SmallTrianglesMatchThePerFragmentPath) {
   for (const ShadingModel shading :
        {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
@@ -154,11 +155,16 @@ TEST(SpanShading, SmallTrianglesMatchThePerFragmentPath) {
         const int kind = t % 3;  // wide, tall, about square
         const float w_box = kind == 1 ? 1.0f + 2.0f * unit(rng) : 1.0f + 15.0f * unit(rng);
         const float h_box = kind == 0 ? 1.0f + 2.0f * unit(rng) : 1.0f + 15.0f * unit(rng);
-        // Half of them near a tile edge (x 128, 256; y 128), the rest anywhere.
+        // Half of them near a tile edge (the 300 x 200 frame holds one of each direction),
+        // the rest anywhere.
+        static_assert(pipeline::kTileWidth < 280 && pipeline::kTileHeight < 180);
+        constexpr auto kEdgeX = static_cast<float>(pipeline::kTileWidth);
+        constexpr auto kEdgeY = static_cast<float>(pipeline::kTileHeight);
         const bool near_edge = t % 2 == 0;
-        const float x0 = near_edge ? (t % 4 == 0 ? 128.0f : 256.0f) - 12.0f + 24.0f * unit(rng)
-                                   : 280.0f * unit(rng);
-        const float y0 = near_edge && t % 8 < 4 ? 116.0f + 24.0f * unit(rng) : 180.0f * unit(rng);
+        const float x0 = near_edge && t % 8 >= 4 ? kEdgeX - 12.0f + 24.0f * unit(rng)
+                                                : 280.0f * unit(rng);
+        const float y0 =
+            near_edge && t % 8 < 6 ? kEdgeY - 12.0f + 24.0f * unit(rng) : 180.0f * unit(rng);
         for (int k = 0; k < 3; ++k) {
           const float px = x0 + w_box * unit(rng), py = y0 + h_box * unit(rng);
           const float w = 0.5f + 1.5f * unit(rng);

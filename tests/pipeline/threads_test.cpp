@@ -165,9 +165,8 @@ void expect_same(const Result& a, const Result& b) {
 }
 
 TEST(Threads, EveryThreadCountDrawsTheSameBytesAndCounts) {
-  // 300 x 200: 3 x 2 tiles of 128 that do not divide the frame, so edge tiles are partial.
-  static_assert(pipeline::kTileSize == 128, "pick a frame of several partial tiles");
-  constexpr int kWidth = 300, kHeight = 200;
+  // 3 x 2 tiles that do not divide the frame, so edge tiles are partial.
+  constexpr int kWidth = 2 * pipeline::kTileWidth + 44, kHeight = pipeline::kTileHeight + 72;
   for (std::uint32_t seed = 0; seed < 96; ++seed) {
     SCOPED_TRACE(seed);
     const Scene scene = random_scene(seed, kWidth, kHeight);
