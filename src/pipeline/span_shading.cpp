@@ -493,6 +493,56 @@ HWY_INLINE int block_start(int x, std::size_t lanes) {
   return x - (x & (static_cast<int>(lanes) - 1));
 }
 
+// The row path's blocks of lanes over columns [x_begin, x_end).
+HWY_INLINE int row_blocks(int x_begin, int x_end, std::size_t lanes) {
+  const int first = block_start(x_begin, lanes);
+  return (x_end - first + static_cast<int>(lanes) - 1) / static_cast<int>(lanes);
+}
+
+// The spans of rows y and y + 1 (a and b) by stamps of kWidth columns and two rows, where
+// they take fewer vectors than the two rows' blocks (a triangle's short runs: sphere_6k's
+// rows of about 18 pixels touch two blocks of 16 lanes each, half of their lanes idle) and
+// every stamp lies in the writable rows and columns (SpanTarget). A lane's values do not
+// depend on the stamp's shape (shade_stamp), so the pixels are the row path's. Returns
+// false, having drawn nothing, where the rows' blocks are kept. Gouraud and Phong only: a
+// flat lane costs too little for the stamps' own work (two row pieces a buffer, the lanes'
+// rows and runs) to pay; round robins against the rows alone, 1920x1080, median of the
+// rounds' ratios of the fastest frames: sphere_6k Gouraud one thread 0.935, two 0.936, Phong
+// 0.946-0.959, flat 1.059; the layers Gouraud 0.977; the bunny, the dragon, sphere_1m within
+// 1% (their triangles mostly take the small ones' stamps or fragments).
+template <SpanShading kShading, int kWidth>
+HWY_INLINE bool shade_span_pair(const SpanState& state, const SpanTriangle& t,
+                                const BlockConstants& c, const StampConstants& stamp, const Span& a,
+                                const Span& b, const SpanTarget& target, PhongQueue* queue,
+                                std::uint64_t* passed) {
+  const Int32Tag di;
+  const FloatTag df;
+  const std::size_t lanes = hn::Lanes(df);
+  const int x0 = block_start(std::min(a.x_begin, b.x_begin), kWidth);
+  const int x1 = std::max(a.x_end, b.x_end);
+  const int stamps = (x1 - x0 + kWidth - 1) / kWidth;
+  if (stamps >= row_blocks(a.x_begin, a.x_end, lanes) + row_blocks(b.x_begin, b.x_end, lanes) ||
+      x0 < target.writable_x0 || x0 + stamps * kWidth > target.writable_x1 ||
+      a.y < target.writable_y0 || a.y + 2 > target.writable_y1) {
+    return false;
+  }
+  // Lanes of the first row take a's run, of the second b's.
+  const auto second = stamp.row > hn::Zero(di);
+  const hn::Vec<Int32Tag> begin =
+      hn::IfThenElse(second, hn::Set(di, b.x_begin), hn::Set(di, a.x_begin));
+  const hn::Vec<Int32Tag> end = hn::IfThenElse(second, hn::Set(di, b.x_end), hn::Set(di, a.x_end));
+  std::uint32_t* color = target.color + static_cast<std::size_t>(a.y) * target.color_row_length;
+  float* depth = target.depth + static_cast<std::size_t>(a.y) * target.depth_row_length;
+  for (int x = x0; x < x1; x += kWidth) {
+    const hn::Vec<Int32Tag> column = hn::Add(hn::Set(di, x), stamp.column);
+    const FloatMask covered = hn::RebindMask(df, hn::AndNot(column < begin, column < end));
+    if (hn::AllFalse(df, covered)) continue;
+    *passed += shade_stamp<kShading, kWidth>(state, t, c, stamp, x, a.y, covered, target, color + x,
+                                             depth + x, queue);
+  }
+  return true;
+}
+
 // ShadeSpans for a triangle shaded as kShading.
 template <SpanShading kShading>
 HWY_INLINE std::uint64_t shade_spans_as(const SpanState& state, const SpanTriangle& t,
@@ -502,9 +552,22 @@ HWY_INLINE std::uint64_t shade_spans_as(const SpanState& state, const SpanTriang
   const std::size_t lanes = hn::Lanes(df);
   const BlockConstants c = block_constants(state, t);
   if constexpr (kShading == SpanShading::Phong) queue_side_of(state, t, *queue, target.color);
+  // Two rows of half the lanes each: 8 x 2 stamps with 16 lanes, 4 x 2 with 8 (none with 4).
+  constexpr int kPairWidth = static_cast<int>(hn::MaxLanes(df) / 2);
+  constexpr bool kPairs = kShading != SpanShading::Flat && (kPairWidth == 4 || kPairWidth == 8);
+  [[maybe_unused]] StampConstants stamp;
+  if constexpr (kPairs) stamp = stamp_constants<kPairWidth>();
   std::uint64_t passed = 0;
   for (std::size_t n = 0; n < count; ++n) {
     const Span& span = spans[n];
+    if constexpr (kPairs) {
+      if (n + 1 < count && spans[n + 1].y == span.y + 1 &&
+          shade_span_pair<kShading, kPairWidth>(state, t, c, stamp, span, spans[n + 1], target,
+                                                queue, &passed)) {
+        ++n;
+        continue;
+      }
+    }
     // WeightPlanes::at: (base + dy (y - y0)) + dx (x - x0), the row's part once.
     FloatVec row[3];
     for (int k = 0; k < 3; ++k) row[k] = hn::Set(df, t.weights.row_part(k, span.y));
