@@ -161,8 +161,8 @@ TEST(SpanShading, SmallTrianglesMatchThePerFragmentPath) {
         constexpr auto kEdgeX = static_cast<float>(pipeline::kTileWidth);
         constexpr auto kEdgeY = static_cast<float>(pipeline::kTileHeight);
         const bool near_edge = t % 2 == 0;
-        const float x0 = near_edge && t % 8 >= 4 ? kEdgeX - 12.0f + 24.0f * unit(rng)
-                                                : 280.0f * unit(rng);
+        const float x0 =
+            near_edge && t % 8 >= 4 ? kEdgeX - 12.0f + 24.0f * unit(rng) : 280.0f * unit(rng);
         const float y0 =
             near_edge && t % 8 < 6 ? kEdgeY - 12.0f + 24.0f * unit(rng) : 180.0f * unit(rng);
         for (int k = 0; k < 3; ++k) {
