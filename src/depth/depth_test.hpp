@@ -1,6 +1,8 @@
 #pragma once
 // The z-buffer algorithm (course text slides 31-32) with OpenGL's eight depth functions
 // (GL 2.1 section 4.1.6): a fragment passes when func(incoming, stored) holds.
+#include <cmath>
+
 #include "softgl/draw.hpp"
 
 namespace softgl::depth {
@@ -12,6 +14,18 @@ namespace softgl::depth {
 // floats are finer than the steps everywhere else, and for fewer bits everywhere: 1, none.
 constexpr float depth_quantisation_identity_above(int depth_bits) {
   return depth_bits == 24 ? 0.5f : 1.0f;
+}
+
+// For 24 bits, the quantisation of a depth z in [0.25, 0.5) in float arithmetic alone:
+// floor(z 2^24) 2^-24 + 2^-25. There the floats are multiples of 2^-25, so u = z 2^24 is a
+// multiple of 1/2 and z (2^24 - 1) = u - z lies in (u - 1/2, u - 1/4]: it rounds to
+// k = floor(u). The step k / (2^24 - 1) = k 2^-24 (1 + 2^-24 + 2^-48 + ...) lies above the
+// float k 2^-24 by k 2^-48, in [2^-26, 2^-25): over half the floats' spacing there (2^-25)
+// and under all of it, so it rounds to the float above, k 2^-24 + 2^-25. Every product and
+// sum is exact. DepthQuantisation checks every such float against the double computation.
+inline constexpr float kQuarterDepth = 0.25f, kHalfDepth = 0.5f;
+inline float quantise_24_bit_quarter_to_half(float z) {
+  return std::floor(z * 16777216.0f) * (1.0f / 16777216.0f) + (1.0f / 33554432.0f);
 }
 
 inline bool depth_test_passes(DepthFunc func, float incoming, float stored) {

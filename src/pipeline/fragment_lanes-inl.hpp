@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "depth/depth_test.hpp"
 #include "pipeline/span_shading.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -108,7 +109,20 @@ HWY_INLINE FloatVec quantised_depth_lanes(const SpanState& state, FloatVec z) {
   const FloatVec clamped = clamp01_nan_to_zero(z);
   // Depths that quantise to themselves skip the conversions to double and back: with a
   // perspective projection most of the visible depths of a 24-bit buffer lie above 0.5.
-  if (hn::AllTrue(df, clamped > hn::Set(df, state.depth_identity_above))) return clamped;
+  const FloatMask kept = clamped > hn::Set(df, state.depth_identity_above);
+  if (hn::AllTrue(df, kept)) return clamped;
+  // A 24-bit buffer's depths of [0.25, 0.5) in floats alone
+  // (depth::quantise_24_bit_quarter_to_half): the middle of the bench's spheres lies there.
+  if (state.depth_steps == 16777215.0) {
+    const FloatMask quarter_to_half = hn::AndNot(clamped < hn::Set(df, depth::kQuarterDepth),
+                                                 clamped < hn::Set(df, depth::kHalfDepth));
+    if (hn::AllTrue(df, hn::Or(kept, quarter_to_half))) {
+      const FloatVec steps = hn::Floor(hn::Mul(clamped, hn::Set(df, 16777216.0f)));
+      const FloatVec quantised =
+          hn::Add(hn::Mul(steps, hn::Set(df, 1.0f / 16777216.0f)), hn::Set(df, 1.0f / 33554432.0f));
+      return hn::IfThenElse(kept, clamped, quantised);
+    }
+  }
 #if HWY_TARGET == HWY_SCALAR
   return quantise_depth(df, clamped, state);
 #else

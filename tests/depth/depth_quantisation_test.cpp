@@ -51,5 +51,23 @@ TEST(DepthQuantisation, DepthsAboveTheIdentityBoundQuantiseToThemselves) {
   EXPECT_NE(quantised(0.5f, std::ldexp(1.0, 24) - 1.0), 0.5f);
 }
 
+// The span loop's lanes quantise 24-bit depths of [0.25, 0.5) in float arithmetic alone
+// (depth::quantise_24_bit_quarter_to_half): every one of those floats, against the double
+// computation.
+TEST(DepthQuantisation, QuarterToHalfInFloatsIsTheDoubleQuantisationForEvery24BitDepth) {
+  const double steps = std::ldexp(1.0, 24) - 1.0;
+  std::uint64_t different = 0, checked = 0;
+  for (float z = depth::kQuarterDepth; z < depth::kHalfDepth;
+       z = std::nextafter(z, 1.0f), ++checked) {
+    different += depth::quantise_24_bit_quarter_to_half(z) != quantised(z, steps);
+  }
+  EXPECT_EQ(different, 0u);
+  EXPECT_EQ(checked, std::uint64_t{1} << 23);  // all of [0.25, 0.5)
+  // Below and at the ends it is not the quantisation: the lanes keep to the range.
+  EXPECT_NE(depth::quantise_24_bit_quarter_to_half(0.5f), quantised(0.5f, steps));
+  const float below = std::nextafter(0.25f, 0.0f);
+  EXPECT_NE(depth::quantise_24_bit_quarter_to_half(below), quantised(below, steps));
+}
+
 }  // namespace
 }  // namespace softgl
