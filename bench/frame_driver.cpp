@@ -1,7 +1,8 @@
 // `make bench`: the whole-frame comparison of docs/PERFORMANCE.md. Runs the same GL program
 // (bench/gl/frame_bench.c) built against Mesa's libOSMesa (llvmpipe, its allocator tuned as the
 // speed issue describes) and against libsoftgl_osmesa, interleaved round by round, and prints
-// the medians, their ratio and how well the two last frames agree.
+// the medians, their ratio and how well the two last frames agree; then the speed issue's
+// targets, met or not by this run.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -82,6 +83,66 @@ FrameTimes run(const std::string& environment, const fs::path& program, const fs
   return t;
 }
 
+// One row of the table, what the targets read.
+struct CaseResult {
+  std::string scene, mode;
+  double ratio = NAN;      // the median of the rounds' own ratios
+  double softgl_ms = NAN;  // softgl's median of the rounds' medians
+};
+
+// The speed issue's targets (docs/PERFORMANCE.md), each met or not by this run's rows: the
+// speed-ups by the median of the rounds' ratios, the times by softgl's median frame. A target
+// whose rows the run did not make (--scenes, --modes) is named as not measured; the one
+// from one thread to two is bench/thread_scaling.sh's, the TinyGL one needs TinyGL.
+void print_targets(const std::vector<CaseResult>& rows, int threads, int width, int height) {
+  std::printf(
+      "\nTargets (the speed issue's, for 1920x1080 on two threads; this run: %dx%d, %d "
+      "thread%s):\n",
+      width, height, threads, threads == 1 ? "" : "s");
+  const auto find = [&](const std::string& scene, const std::string& mode) -> const CaseResult* {
+    for (const CaseResult& r : rows) {
+      if (r.scene == scene && r.mode == mode) return &r;
+    }
+    return nullptr;
+  };
+  const auto check = [&](const std::string& what, const std::string& scene,
+                         const std::vector<std::string>& modes, double least_ratio, double most_ms,
+                         const std::string& ms_mode) {
+    std::string measured;
+    bool met = true, complete = true;
+    for (const std::string& mode : modes) {
+      const CaseResult* r = find(scene, mode);
+      if (r == nullptr) {
+        complete = false;
+        continue;
+      }
+      char part[96];
+      std::snprintf(part, sizeof part, "%s%s %.2fx", measured.empty() ? "" : ", ", mode.c_str(),
+                    r->ratio);
+      measured += part;
+      met = met && r->ratio >= least_ratio;
+      if (mode == ms_mode) {
+        std::snprintf(part, sizeof part, " (%.2f ms)", r->softgl_ms);
+        measured += part;
+        met = met && r->softgl_ms <= most_ms;
+      }
+    }
+    std::printf("- %s: %s%s\n", what.c_str(),
+                !complete ? "not measured" : (met ? "met" : "NOT met"),
+                measured.empty() ? "" : (" — " + measured).c_str());
+  };
+  const std::vector<std::string> all{"flat", "gouraud", "phong"};
+  check("bunny: Gouraud and Phong at least 5x, Phong at most 3.4 ms", "bunny", {"gouraud", "phong"},
+        5.0, 3.4, "phong");
+  check("1M-triangle sphere: at least 3x", "sphere_1m", all, 3.0, INFINITY, "");
+  // 21 M triangles/s: a frame of its 1M triangles in at most 1e6 / 21e6 s.
+  check("1M tiny triangles: at least 5x and 21 M triangles/s (Gouraud at most 47.62 ms)", "tiny_1m",
+        all, 5.0, 1000.0 / 21.0, "gouraud");
+  check("fill-bound sphere: at least 3x, Phong at most 5 ms", "sphere_6k", all, 3.0, 5.0, "phong");
+  std::printf("- one thread to two at least 1.7x on every scene: bench/thread_scaling.sh\n");
+  std::printf("- faster than TinyGL in every mode: not measured here (no TinyGL)\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -127,6 +188,7 @@ int main(int argc, char** argv) {
       "pixels within 2/255 |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   int failures = 0;
+  std::vector<CaseResult> results;
   for (const Scene& scene : kScenes) {
     if (!scenes.empty() && std::find(scenes.begin(), scenes.end(), scene.name) == scenes.end())
       continue;
@@ -168,7 +230,9 @@ int main(int argc, char** argv) {
                   scene.name.c_str(), mode.c_str(), m, s, m / s, mesa_fastest, softgl_fastest,
                   mesa_fastest / softgl_fastest, median(round_ratios), 100.0 * within);
       std::fflush(stdout);
+      if (!failed) results.push_back({scene.name, mode, median(round_ratios), s});
     }
   }
+  print_targets(results, threads, width, height);
   return failures == 0 ? 0 : 1;
 }
