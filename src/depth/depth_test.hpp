@@ -23,9 +23,13 @@ constexpr float depth_quantisation_identity_above(int depth_bits) {
 // float k 2^-24 by k 2^-48, in [2^-26, 2^-25): over half the floats' spacing there (2^-25)
 // and under all of it, so it rounds to the float above, k 2^-24 + 2^-25. Every product and
 // sum is exact. DepthQuantisation checks every such float against the double computation.
+// The span loop's lanes take the same constants (quantised_depth_lanes).
 inline constexpr float kQuarterDepth = 0.25f, kHalfDepth = 0.5f;
+inline constexpr double k24BitDepthSteps = 16777215.0;       // 2^24 - 1
+inline constexpr float k24BitScale = 16777216.0f;            // 2^24
+inline constexpr float k24BitHalfStep = 1.0f / 33554432.0f;  // 2^-25
 inline float quantise_24_bit_quarter_to_half(float z) {
-  return std::floor(z * 16777216.0f) * (1.0f / 16777216.0f) + (1.0f / 33554432.0f);
+  return std::floor(z * k24BitScale) * (1.0f / k24BitScale) + k24BitHalfStep;
 }
 
 inline bool depth_test_passes(DepthFunc func, float incoming, float stored) {

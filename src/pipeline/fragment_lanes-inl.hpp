@@ -113,13 +113,13 @@ HWY_INLINE FloatVec quantised_depth_lanes(const SpanState& state, FloatVec z) {
   if (hn::AllTrue(df, kept)) return clamped;
   // A 24-bit buffer's depths of [0.25, 0.5) in floats alone
   // (depth::quantise_24_bit_quarter_to_half): the middle of the bench's spheres lies there.
-  if (state.depth_steps == 16777215.0) {
+  if (state.depth_steps == depth::k24BitDepthSteps) {
     const FloatMask quarter_to_half = hn::AndNot(clamped < hn::Set(df, depth::kQuarterDepth),
                                                  clamped < hn::Set(df, depth::kHalfDepth));
     if (hn::AllTrue(df, hn::Or(kept, quarter_to_half))) {
-      const FloatVec steps = hn::Floor(hn::Mul(clamped, hn::Set(df, 16777216.0f)));
-      const FloatVec quantised =
-          hn::Add(hn::Mul(steps, hn::Set(df, 1.0f / 16777216.0f)), hn::Set(df, 1.0f / 33554432.0f));
+      const FloatVec steps = hn::Floor(hn::Mul(clamped, hn::Set(df, depth::k24BitScale)));
+      const FloatVec quantised = hn::Add(hn::Mul(steps, hn::Set(df, 1.0f / depth::k24BitScale)),
+                                         hn::Set(df, depth::k24BitHalfStep));
       return hn::IfThenElse(kept, clamped, quantised);
     }
   }
