@@ -1,8 +1,9 @@
 // `make bench`: the whole-frame comparison of docs/PERFORMANCE.md. Runs the same GL program
 // (bench/gl/frame_bench.c) built against Mesa's libOSMesa (llvmpipe, its allocator tuned as the
 // speed issue describes) and against libsoftgl_osmesa, interleaved round by round, and prints
-// the medians, their ratio and how well the two last frames agree; then the speed issue's
-// targets, met or not by this run.
+// the medians, their ratio and how well the two last frames agree, and softgl on one thread
+// in the same rounds (its speed-up to the run's thread count; its picture checked to be the
+// same bytes); then the speed issue's targets, met or not by this run.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -83,17 +85,29 @@ FrameTimes run(const std::string& environment, const fs::path& program, const fs
   return t;
 }
 
+// Whether two files hold the same bytes (false where either cannot be read).
+bool same_bytes(const fs::path& a, const fs::path& b) {
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  if (!fa || !fb) return false;
+  return std::equal(std::istreambuf_iterator<char>(fa), std::istreambuf_iterator<char>(),
+                    std::istreambuf_iterator<char>(fb), std::istreambuf_iterator<char>());
+}
+
 // One row of the table, what the targets read.
 struct CaseResult {
   std::string scene, mode;
   double ratio = NAN;      // the median of the rounds' own ratios
   double softgl_ms = NAN;  // softgl's median of the rounds' medians
+  // softgl on one thread against the run's thread count: the median of the rounds' ratios of
+  // their medians (NaN where the run did not time one thread).
+  double scaling = NAN;
 };
 
 // The speed issue's targets (docs/PERFORMANCE.md), each met or not by this run's rows: the
 // speed-ups by the median of the rounds' ratios, the times by softgl's median frame. A target
-// whose rows the run did not make (--scenes, --modes) is named as not measured; the one
-// from one thread to two is bench/thread_scaling.sh's, the TinyGL one needs TinyGL.
+// whose rows the run did not make (--scenes, --modes) is named as not measured, as is the
+// one from one thread to two where the run timed no single thread; the TinyGL one needs
+// TinyGL.
 void print_targets(const std::vector<CaseResult>& rows, int threads, int width, int height) {
   std::printf(
       "\nTargets (the speed issue's, for 1920x1080 on two threads; this run: %dx%d, %d "
@@ -139,7 +153,26 @@ void print_targets(const std::vector<CaseResult>& rows, int threads, int width, 
   check("1M tiny triangles: at least 5x and 21 M triangles/s (Gouraud at most 47.62 ms)", "tiny_1m",
         all, 5.0, 1000.0 / 21.0, "gouraud");
   check("fill-bound sphere: at least 3x, Phong at most 5 ms", "sphere_6k", all, 3.0, 5.0, "phong");
-  std::printf("- one thread to two at least 1.7x on every scene: bench/thread_scaling.sh\n");
+  // Every row's scaling, the least of them named: the target holds for every scene and mode.
+  const CaseResult* least = nullptr;
+  bool every_row_scaled = !rows.empty() && threads == 2;
+  for (const CaseResult& r : rows) {
+    if (std::isnan(r.scaling)) {
+      every_row_scaled = false;
+    } else if (least == nullptr || r.scaling < least->scaling) {
+      least = &r;
+    }
+  }
+  const bool all_scenes = rows.size() == std::size(kScenes) * 3;
+  if (!every_row_scaled || least == nullptr) {
+    std::printf("- one thread to two at least 1.7x on every scene: not measured%s\n",
+                threads == 2 ? "" : " (the run is not on two threads)");
+  } else {
+    std::printf("- one thread to two at least 1.7x on every scene: %s — least %s %s %.2fx\n",
+                !all_scenes ? "not measured (not every scene and mode)"
+                            : (least->scaling >= 1.7 ? "met" : "NOT met"),
+                least->scene.c_str(), least->mode.c_str(), least->scaling);
+  }
   std::printf("- faster than TinyGL in every mode: not measured here (no TinyGL)\n");
 }
 
@@ -162,6 +195,10 @@ int main(int argc, char** argv) {
   app.add_option("--scenes", scenes, "Scenes (default: all)");
   app.add_option("--modes", modes, "flat, gouraud, phong");
   app.add_option("--models", models, "The shared models folder (the dragon)");
+  bool scaling = true;
+  app.add_flag("--scaling,!--no-scaling", scaling,
+               "Also time softgl on one thread in each round, for the one-to-two-threads target "
+               "(default on)");
   CLI11_PARSE(app, argc, argv);
   int width = 0, height = 0;
   if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0) {
@@ -177,6 +214,8 @@ int main(int argc, char** argv) {
       " GLIBC_TUNABLES=glibc.malloc.trim_threshold=1073741824:glibc.malloc.mmap_threshold="
       "268435456";
   const std::string softgl_env = "SOFTGL_THREADS=" + std::to_string(threads);
+  // softgl on one thread, in the same rounds: its speed-up from one thread to `threads`.
+  const bool time_one_thread = scaling && threads > 1;
 
   // Medians of the rounds' medians, and the fastest frame of all rounds (the frame the
   // machine's other load disturbed least), each with its ratio; and the median of the rounds'
@@ -185,8 +224,9 @@ int main(int argc, char** argv) {
   std::printf(
       "| scene | shading | llvmpipe ms | softgl ms | softgl speed-up | llvmpipe fastest | "
       "softgl fastest | speed-up (fastest) | speed-up (median of rounds) | "
-      "pixels within 2/255 |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+      "pixels within 2/255 |%s\n",
+      time_one_thread ? " softgl 1 thread ms | 1 thread to the run's (median of rounds) |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|%s\n", time_one_thread ? "---|---|" : "");
   int failures = 0;
   std::vector<CaseResult> results;
   for (const Scene& scene : kScenes) {
@@ -201,15 +241,22 @@ int main(int argc, char** argv) {
       continue;
     }
     for (const std::string& mode : modes) {
-      std::vector<double> mesa_ms, softgl_ms, round_ratios;
+      std::vector<double> mesa_ms, softgl_ms, round_ratios, one_thread_ms, scaling_ratios;
       double mesa_fastest = INFINITY, softgl_fastest = INFINITY;
       const fs::path mesa_pic = out / (scene.name + "." + mode + ".mesa.img");
       const fs::path soft_pic = out / (scene.name + "." + mode + ".softgl.img");
+      const fs::path one_thread_pic = out / (scene.name + "." + mode + ".softgl-1-thread.img");
       for (int r = 0; r < rounds; ++r) {
         const FrameTimes mesa = run(mesa_env, bin / "mesa" / "frame_bench", mesh, mode, width,
                                     height, frames, mesa_pic);
         const FrameTimes soft = run(softgl_env, bin / "softgl" / "frame_bench", mesh, mode, width,
                                     height, frames, soft_pic);
+        if (time_one_thread) {
+          const FrameTimes one = run("SOFTGL_THREADS=1", bin / "softgl" / "frame_bench", mesh, mode,
+                                     width, height, frames, one_thread_pic);
+          one_thread_ms.push_back(one.median);
+          scaling_ratios.push_back(one.median / soft.median);
+        }
         mesa_ms.push_back(mesa.median);
         softgl_ms.push_back(soft.median);
         round_ratios.push_back(mesa.median / soft.median);
@@ -224,13 +271,25 @@ int main(int argc, char** argv) {
         within = softgl::output::compare_pictures(*a, *b).within_2;
       const bool failed =
           std::any_of(mesa_ms.begin(), mesa_ms.end(), [](double v) { return std::isnan(v); }) ||
-          std::any_of(softgl_ms.begin(), softgl_ms.end(), [](double v) { return std::isnan(v); });
+          std::any_of(softgl_ms.begin(), softgl_ms.end(), [](double v) { return std::isnan(v); }) ||
+          std::any_of(one_thread_ms.begin(), one_thread_ms.end(),
+                      [](double v) { return std::isnan(v); });
+      // softgl's picture is the same bytes whatever the thread count (docs/ARCHITECTURE.md
+      // "Threads"): a run that finds otherwise fails.
+      if (time_one_thread && !failed && !same_bytes(soft_pic, one_thread_pic)) {
+        std::fprintf(stderr, "bench: %s %s: softgl's pictures on 1 and %d threads differ\n",
+                     scene.name.c_str(), mode.c_str(), threads);
+        ++failures;
+      }
       if (failed) ++failures;
-      std::printf("| %s | %s | %.2f | %.2f | %.2fx | %.2f | %.2f | %.2fx | %.2fx | %.2f%% |\n",
+      std::printf("| %s | %s | %.2f | %.2f | %.2fx | %.2f | %.2f | %.2fx | %.2fx | %.2f%% |",
                   scene.name.c_str(), mode.c_str(), m, s, m / s, mesa_fastest, softgl_fastest,
                   mesa_fastest / softgl_fastest, median(round_ratios), 100.0 * within);
+      const double scaled = time_one_thread ? median(scaling_ratios) : NAN;
+      if (time_one_thread) std::printf(" %.2f | %.2fx |", median(one_thread_ms), scaled);
+      std::printf("\n");
       std::fflush(stdout);
-      if (!failed) results.push_back({scene.name, mode, median(round_ratios), s});
+      if (!failed) results.push_back({scene.name, mode, median(round_ratios), s, scaled});
     }
   }
   print_targets(results, threads, width, height);
