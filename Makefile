@@ -84,8 +84,8 @@ fuzz: deps
 	test -z "$$failed" || { echo "fuzz: failed:$$failed" >&2; exit 1; }
 
 # The whole-frame comparison with Mesa's llvmpipe (docs/PERFORMANCE.md): BENCH_ARGS go to
-# bench_frames (--threads, --rounds, --frames, --size, --scenes, --modes, --no-scaling; --help
-# lists them).
+# bench_frames (--threads, --rounds, --frames, --size, --scenes, --modes, --no-scaling, --tinygl;
+# --help lists them).
 BENCH_ARGS ?=
 bench: build
 	$(BUILD)/bench/bench_frames $(BENCH_ARGS)

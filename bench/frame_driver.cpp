@@ -101,13 +101,17 @@ struct CaseResult {
   // softgl on one thread against the run's thread count: the median of the rounds' ratios of
   // their medians (NaN where the run did not time one thread).
   double scaling = NAN;
+  // TinyGL's median frame against softgl's, on the run's threads and on one thread: medians
+  // of the rounds' ratios (NaN where the run was given no TinyGL program, or timed no single
+  // thread).
+  double tinygl_ratio = NAN, tinygl_one_thread_ratio = NAN;
 };
 
 // The speed issue's targets (docs/PERFORMANCE.md), each met or not by this run's rows: the
 // speed-ups by the median of the rounds' ratios, the times by softgl's median frame. A target
 // whose rows the run did not make (--scenes, --modes) is named as not measured, as is the
-// one from one thread to two where the run timed no single thread; the TinyGL one needs
-// TinyGL.
+// one from one thread to two where the run timed no single thread, and the TinyGL one where
+// the run was given no TinyGL program (--tinygl).
 void print_targets(const std::vector<CaseResult>& rows, int threads, int width, int height) {
   std::printf(
       "\nTargets (the speed issue's, for 1920x1080 on two threads; this run: %dx%d, %d "
@@ -173,7 +177,29 @@ void print_targets(const std::vector<CaseResult>& rows, int threads, int width, 
                             : (least->scaling >= 1.7 ? "met" : "NOT met"),
                 least->scene.c_str(), least->mode.c_str(), least->scaling);
   }
-  std::printf("- faster than TinyGL in every mode: not measured here (no TinyGL)\n");
+  // Faster than TinyGL on the bunny in every mode: judged on the run's threads, the
+  // one-thread ratios shown beside them (TinyGL draws on one thread).
+  std::string tinygl;
+  bool tinygl_met = true, tinygl_complete = true;
+  for (const std::string& mode : all) {
+    const CaseResult* r = find("bunny", mode);
+    if (r == nullptr || std::isnan(r->tinygl_ratio)) {
+      tinygl_complete = false;
+      continue;
+    }
+    char part[128];
+    std::snprintf(part, sizeof part, "%s%s %.2fx", tinygl.empty() ? "" : ", ", mode.c_str(),
+                  r->tinygl_ratio);
+    tinygl += part;
+    if (!std::isnan(r->tinygl_one_thread_ratio)) {
+      std::snprintf(part, sizeof part, " (one thread %.2fx)", r->tinygl_one_thread_ratio);
+      tinygl += part;
+    }
+    tinygl_met = tinygl_met && r->tinygl_ratio > 1.0;
+  }
+  std::printf("- bunny faster than TinyGL in every mode: %s%s\n",
+              !tinygl_complete ? "not measured (--tinygl)" : (tinygl_met ? "met" : "NOT met"),
+              tinygl.empty() ? "" : (" — " + tinygl).c_str());
 }
 
 }  // namespace
@@ -199,6 +225,11 @@ int main(int argc, char** argv) {
   app.add_flag("--scaling,!--no-scaling", scaling,
                "Also time softgl on one thread in each round, for the one-to-two-threads target "
                "(default on)");
+  fs::path tinygl;
+  app.add_option("--tinygl", tinygl,
+                 "A frame_bench built against TinyGL (the same arguments and output), timed in "
+                 "the same rounds")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   int width = 0, height = 0;
   if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0) {
@@ -224,9 +255,14 @@ int main(int argc, char** argv) {
   std::printf(
       "| scene | shading | llvmpipe ms | softgl ms | softgl speed-up | llvmpipe fastest | "
       "softgl fastest | speed-up (fastest) | speed-up (median of rounds) | "
-      "pixels within 2/255 |%s\n",
-      time_one_thread ? " softgl 1 thread ms | 1 thread to the run's (median of rounds) |" : "");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|%s\n", time_one_thread ? "---|---|" : "");
+      "pixels within 2/255 |%s%s\n",
+      time_one_thread ? " softgl 1 thread ms | 1 thread to the run's (median of rounds) |" : "",
+      tinygl.empty() ? ""
+                     : (time_one_thread ? " TinyGL ms | vs TinyGL (median of rounds) | 1 thread "
+                                          "vs TinyGL (median of rounds) |"
+                                        : " TinyGL ms | vs TinyGL (median of rounds) |"));
+  std::printf("|---|---|---|---|---|---|---|---|---|---|%s%s\n", time_one_thread ? "---|---|" : "",
+              tinygl.empty() ? "" : (time_one_thread ? "---|---|---|" : "---|---|"));
   int failures = 0;
   std::vector<CaseResult> results;
   for (const Scene& scene : kScenes) {
@@ -242,6 +278,7 @@ int main(int argc, char** argv) {
     }
     for (const std::string& mode : modes) {
       std::vector<double> mesa_ms, softgl_ms, round_ratios, one_thread_ms, scaling_ratios;
+      std::vector<double> tinygl_ms, tinygl_ratios, tinygl_one_thread_ratios;
       double mesa_fastest = INFINITY, softgl_fastest = INFINITY;
       const fs::path mesa_pic = out / (scene.name + "." + mode + ".mesa.img");
       const fs::path soft_pic = out / (scene.name + "." + mode + ".softgl.img");
@@ -256,6 +293,14 @@ int main(int argc, char** argv) {
                                      width, height, frames, one_thread_pic);
           one_thread_ms.push_back(one.median);
           scaling_ratios.push_back(one.median / soft.median);
+        }
+        if (!tinygl.empty()) {  // its own picture, not compared: TinyGL has no subpixels
+          const FrameTimes tiny = run("", tinygl, mesh, mode, width, height, frames, "/dev/null");
+          tinygl_ms.push_back(tiny.median);
+          tinygl_ratios.push_back(tiny.median / soft.median);
+          if (time_one_thread) {
+            tinygl_one_thread_ratios.push_back(tiny.median / one_thread_ms.back());
+          }
         }
         mesa_ms.push_back(mesa.median);
         softgl_ms.push_back(soft.median);
@@ -273,7 +318,8 @@ int main(int argc, char** argv) {
           std::any_of(mesa_ms.begin(), mesa_ms.end(), [](double v) { return std::isnan(v); }) ||
           std::any_of(softgl_ms.begin(), softgl_ms.end(), [](double v) { return std::isnan(v); }) ||
           std::any_of(one_thread_ms.begin(), one_thread_ms.end(),
-                      [](double v) { return std::isnan(v); });
+                      [](double v) { return std::isnan(v); }) ||
+          std::any_of(tinygl_ms.begin(), tinygl_ms.end(), [](double v) { return std::isnan(v); });
       // softgl's picture is the same bytes whatever the thread count (docs/ARCHITECTURE.md
       // "Threads"): a run that finds otherwise fails.
       if (time_one_thread && !failed && !same_bytes(soft_pic, one_thread_pic)) {
@@ -287,9 +333,17 @@ int main(int argc, char** argv) {
                   mesa_fastest / softgl_fastest, median(round_ratios), 100.0 * within);
       const double scaled = time_one_thread ? median(scaling_ratios) : NAN;
       if (time_one_thread) std::printf(" %.2f | %.2fx |", median(one_thread_ms), scaled);
+      const double versus_tinygl = tinygl.empty() ? NAN : median(tinygl_ratios);
+      const double one_thread_versus_tinygl =
+          tinygl.empty() || !time_one_thread ? NAN : median(tinygl_one_thread_ratios);
+      if (!tinygl.empty()) std::printf(" %.2f | %.2fx |", median(tinygl_ms), versus_tinygl);
+      if (!tinygl.empty() && time_one_thread) std::printf(" %.2fx |", one_thread_versus_tinygl);
       std::printf("\n");
       std::fflush(stdout);
-      if (!failed) results.push_back({scene.name, mode, median(round_ratios), s, scaled});
+      if (!failed) {
+        results.push_back({scene.name, mode, median(round_ratios), s, scaled, versus_tinygl,
+                           one_thread_versus_tinygl});
+      }
     }
   }
   print_targets(results, threads, width, height);
