@@ -46,16 +46,38 @@ struct PreparedTriangle {
 };
 static_assert(sizeof(PreparedTriangle) <= 224, "a prepared triangle in 3.5 cache lines");
 
+// A small flat or Gouraud triangle the lanes prepared (tiny_triangles.hpp), in three cache
+// lines: the fields of PreparedTriangle that such a triangle's stamps read (the shading, its
+// weights, depth and colour planes or flat colour, the edges and the box), named as
+// SpanTriangle and PreparedTriangle name them so that the small triangles' loop takes either
+// (span_shading.cpp), without Phong's eye positions and normals (six more floats) and sides,
+// the flag a record that is always small needs, or the padding of a 224-byte record. The
+// bunny's 30,844 records a frame are written in pass 1 and read in pass 2, from memory or the
+// other core: three lines each instead of four (docs/PERFORMANCE.md, the sixteenth slice).
+struct alignas(64) CompactTriangle {
+  raster::WeightPlanes weights;
+  float inv_w[3] = {};
+  float z0 = 0.0f, dz1 = 0.0f, dz2 = 0.0f;
+  float depth_offset = 0.0f;     // no polygon offset in the lanes (prepares_tiny_triangles)
+  float vertex_values[12] = {};  // Gouraud: the colours, rgba at 4k..4k+3 (SpanTriangle)
+  std::uint32_t flat_color = 0;  // flat: the packed colour of every fragment
+  SpanShading shading = SpanShading::Flat;  // Flat or Gouraud
+  std::uint8_t edge_biases = 0;
+  PreparedTriangle::Edge edge[3];
+  PixelRect bounds;
+};
+static_assert(sizeof(CompactTriangle) == 192, "a compact triangle in 3 cache lines");
+
 // Asks for the record's lines ahead of its use: a tile's records are scattered through its
 // chunks' arrays (tiled_draw.cpp), written long before, and miss the cache unless asked for
 // early. Into the first-level cache (kLocality 3, prefetcht0) or the second (2, prefetcht1).
 // A tile asks for its records in two steps (tiled_draw.cpp): kFarAhead bin entries ahead of
 // their use into the second level, then a run's records into the first as the run begins.
 inline constexpr std::size_t kFarAhead = 64;
-template <int kLocality = 3>
-inline void prefetch_prepared_triangle(const PreparedTriangle& record) {
+template <int kLocality = 3, class Record>
+inline void prefetch_prepared_triangle(const Record& record) {
   const char* bytes = reinterpret_cast<const char*>(&record);
-  for (std::size_t offset = 0; offset < sizeof(PreparedTriangle); offset += 64) {
+  for (std::size_t offset = 0; offset < sizeof(Record); offset += 64) {
     __builtin_prefetch(bytes + offset, 0, kLocality);
   }
 }
@@ -114,6 +136,9 @@ void draw_prepared_triangle(DrawContext& ctx, const PreparedTriangle& triangle);
 std::size_t draw_prepared_small_triangles(DrawContext& ctx,
                                           const PreparedTriangle* const* triangles,
                                           std::size_t count);
+// draw_prepared_small_triangles for compact triangles (CompactTriangle): draws all `count`.
+void draw_compact_triangles(DrawContext& ctx, const CompactTriangle* const* triangles,
+                            std::size_t count);
 // The depth test and writes of prepared fragments fragment_at(0) .. fragment_at(count - 1) in
 // that order, as the span loop makes them (their pixels lie in ctx.tile_rect): the test
 // against the stored depth, the depth written where it passes and writes are on (nothing

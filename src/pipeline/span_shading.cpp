@@ -137,7 +137,10 @@ struct BlockConstants {
   hn::Vec<PixelTag> write_mask, flat_color;
 };
 
-HWY_INLINE BlockConstants block_constants(const SpanState& state, const SpanTriangle& t) {
+// Of a SpanTriangle, or of a CompactTriangle (primitive_stages.hpp), which names its fields the
+// same way: the small triangles' loop below takes either.
+template <class Triangle>
+HWY_INLINE BlockConstants block_constants(const SpanState& state, const Triangle& t) {
   const FloatTag df;
   const PixelTag du;
   BlockConstants c;
@@ -329,8 +332,8 @@ HWY_INLINE std::size_t queue_phong_lanes(const SpanState& state, const SpanTrian
 // `row` holds the weights' row parts
 // (WeightPlanes::row_part) of y; `whole_block`: the block lies in the writable columns
 // (SpanTarget). Returns how many lanes passed the depth test.
-template <SpanShading kShading>
-HWY_INLINE std::size_t shade_block(const SpanState& state, const SpanTriangle& t,
+template <SpanShading kShading, class Triangle>
+HWY_INLINE std::size_t shade_block(const SpanState& state, const Triangle& t,
                                    const BlockConstants& c, const FloatVec row[3], int x,
                                    FloatMask covered, bool whole_block, std::uint32_t* color_row,
                                    float* depth_row, PhongQueue* queue, std::uint32_t* color) {
@@ -436,8 +439,8 @@ HWY_INLINE void store_stamp(D d, hn::Vec<D> v, T* p, std::size_t row_length) {
 #endif
 }
 
-template <SpanShading kShading, int kWidth>
-HWY_INLINE std::size_t shade_stamp(const SpanState& state, const SpanTriangle& t,
+template <SpanShading kShading, int kWidth, class Triangle>
+HWY_INLINE std::size_t shade_stamp(const SpanState& state, const Triangle& t,
                                    const BlockConstants& c, const StampConstants& stamp, int x,
                                    int y, FloatMask covered, const SpanTarget& target,
                                    std::uint32_t* color, float* depth, PhongQueue* queue) {
@@ -631,8 +634,8 @@ HWY_INLINE int stamp_count(int w, int h, std::size_t lanes) {
 
 // The triangle's pixels by stamps of kWidth columns (stamps_fit holds): the fragments that
 // pass, their count generated into *generated.
-template <SpanShading kShading, int kWidth>
-HWY_INLINE std::uint64_t shade_stamps(const SpanState& state, const SpanTriangle& t,
+template <SpanShading kShading, int kWidth, class Triangle>
+HWY_INLINE std::uint64_t shade_stamps(const SpanState& state, const Triangle& t,
                                       const BlockConstants& c, const SmallTriangleEdges& e,
                                       const SpanTarget& target, std::uint64_t* generated,
                                       PhongQueue* queue) {
@@ -671,9 +674,10 @@ HWY_INLINE std::uint64_t shade_stamps(const SpanState& state, const SpanTriangle
   return passed;
 }
 
-// ShadeSmallTriangle for a triangle shaded as kShading.
-template <SpanShading kShading>
-HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const SpanTriangle& t,
+// ShadeSmallTriangle for a triangle shaded as kShading: a SpanTriangle, or a CompactTriangle
+// (flat or Gouraud).
+template <SpanShading kShading, class Triangle>
+HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const Triangle& t,
                                                  const SmallTriangleEdges& e,
                                                  const SpanTarget& target, std::uint64_t* fragments,
                                                  PhongQueue* queue) {
@@ -747,10 +751,24 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
   });
 }
 
-// ShadeSmallRecords for records shaded as kShading.
-template <SpanShading kShading>
-HWY_INLINE std::size_t shade_small_records_as(const SpanState& state,
-                                              const PreparedTriangle* const* records,
+// A record's triangle for the small triangles' loop, and whether it is a small one: a
+// PreparedTriangle's SpanTriangle and flag; a CompactTriangle is both, always small.
+HWY_INLINE const SpanTriangle& triangle_of(const PreparedTriangle& r) {
+  return r.span;
+}
+HWY_INLINE bool is_small(const PreparedTriangle& r) {
+  return r.small;
+}
+HWY_INLINE const CompactTriangle& triangle_of(const CompactTriangle& r) {
+  return r;
+}
+HWY_INLINE bool is_small(const CompactTriangle&) {
+  return true;
+}
+
+// ShadeSmallRecords for records shaded as kShading (PreparedTriangle or CompactTriangle).
+template <SpanShading kShading, class Record>
+HWY_INLINE std::size_t shade_small_records_as(const SpanState& state, const Record* const* records,
                                               std::size_t count, const SpanTarget& target,
                                               std::uint64_t* fragments, std::uint64_t* passed,
                                               PhongQueue* queue) {
@@ -758,8 +776,8 @@ HWY_INLINE std::size_t shade_small_records_as(const SpanState& state,
                            target.writable_y1};
   std::size_t k = 0;
   for (; k < count; ++k) {
-    const PreparedTriangle& r = *records[k];
-    if (!r.small || r.span.shading != kShading) break;
+    const Record& r = *records[k];
+    if (!is_small(r) || triangle_of(r).shading != kShading) break;
     // draw_prepared_triangle's edges and raster::EdgeWalk at the box's first centre: exact in
     // 32 bits for a small triangle (SmallTriangleEdges).
     const PixelRect box = raster::intersect(r.bounds, writable);
@@ -776,7 +794,8 @@ HWY_INLINE std::size_t shade_small_records_as(const SpanState& state,
       e.step_y[i] = static_cast<std::int32_t>(std::int64_t{edge.b} * raster::kSubpixelScale);
     }
     std::uint64_t generated = 0;
-    *passed += shade_small_triangle_as<kShading>(state, r.span, e, target, &generated, queue);
+    *passed +=
+        shade_small_triangle_as<kShading>(state, triangle_of(r), e, target, &generated, queue);
     *fragments += generated;
   }
   return k;
@@ -790,6 +809,19 @@ std::size_t ShadeSmallRecords(const SpanState& state, const PreparedTriangle* co
     return static_cast<std::uint64_t>(shade_small_records_as<decltype(shading)::value>(
         state, records, count, target, fragments, passed, queue));
   });
+}
+
+std::size_t ShadeCompactRecords(const SpanState& state, const CompactTriangle* const* records,
+                                std::size_t count, const SpanTarget& target,
+                                std::uint64_t* fragments, std::uint64_t* passed) {
+  if (count == 0) return 0;
+  // Flat or Gouraud only (CompactTriangle): no Phong queue.
+  if (records[0]->shading == SpanShading::Flat) {
+    return shade_small_records_as<SpanShading::Flat>(state, records, count, target, fragments,
+                                                     passed, nullptr);
+  }
+  return shade_small_records_as<SpanShading::Gouraud>(state, records, count, target, fragments,
+                                                      passed, nullptr);
 }
 
 std::size_t PhongBatchPixels() {
@@ -813,6 +845,7 @@ namespace softgl::pipeline {
 HWY_EXPORT(ShadeSpans);
 HWY_EXPORT(ShadeSmallTriangle);
 HWY_EXPORT(ShadeSmallRecords);
+HWY_EXPORT(ShadeCompactRecords);
 HWY_EXPORT(FlushPhongQueue);
 HWY_EXPORT(PhongBatchPixels);
 HWY_EXPORT(LightPhongBatch);
@@ -843,6 +876,13 @@ std::size_t shade_small_records(const SpanState& state, const PreparedTriangle* 
                                 PhongQueue* phong_queue) {
   return HWY_DYNAMIC_DISPATCH(ShadeSmallRecords)(state, records, count, target, fragments, passed,
                                                  phong_queue);
+}
+
+std::size_t shade_compact_records(const SpanState& state, const CompactTriangle* const* records,
+                                  std::size_t count, const SpanTarget& target,
+                                  std::uint64_t* fragments, std::uint64_t* passed) {
+  return HWY_DYNAMIC_DISPATCH(ShadeCompactRecords)(state, records, count, target, fragments,
+                                                   passed);
 }
 
 void flush_phong_queue(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {

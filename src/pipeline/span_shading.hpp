@@ -147,6 +147,14 @@ std::size_t shade_small_records(const SpanState& state, const PreparedTriangle* 
                                 std::uint64_t* fragments, std::uint64_t* passed,
                                 PhongQueue* phong_queue);
 
+struct CompactTriangle;  // primitive_stages.hpp
+
+// shade_small_records for compact triangles (flat or Gouraud, all of one shading, all small):
+// shades all `count`, returns count.
+std::size_t shade_compact_records(const SpanState& state, const CompactTriangle* const* records,
+                                  std::size_t count, const SpanTarget& target,
+                                  std::uint64_t* fragments, std::uint64_t* passed);
+
 // Shades every pixel of `spans` (the runs of one triangle). Returns how many passed the depth
 // test. Phong pixels join `phong_queue` as in shade_small_triangle.
 std::uint64_t shade_spans(const SpanState& state, const SpanTriangle& triangle, const Span* spans,

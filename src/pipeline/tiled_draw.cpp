@@ -21,11 +21,30 @@ namespace softgl::pipeline {
 namespace {
 
 // A bin entry with this bit names a prepared triangle of the chunk's records, with the next
-// one a prepared fragment of the chunk's fragments, else a primitive (tiled draws hold fewer
-// than 2^30 primitives: kMaxTiledPrimitives).
+// one a prepared fragment of the chunk's fragments, with both a compact triangle of the
+// chunk's compact records, else a primitive (tiled draws hold fewer than 2^30 primitives:
+// kMaxTiledPrimitives; a chunk fewer records, fragments and compact triangles).
 constexpr std::uint32_t kRecordBit = 0x80000000u;
 constexpr std::uint32_t kFragmentBit = 0x40000000u;
+constexpr std::uint32_t kCompactBits = kRecordBit | kFragmentBit;
 static_assert(kMaxTiledPrimitives <= kFragmentBit);
+
+enum class EntryKind { Primitive, Record, Fragment, Compact };
+inline EntryKind kind_of(std::uint32_t entry) {
+  switch (entry & kCompactBits) {
+    case kRecordBit:
+      return EntryKind::Record;
+    case kFragmentBit:
+      return EntryKind::Fragment;
+    case kCompactBits:
+      return EntryKind::Compact;
+    default:
+      return EntryKind::Primitive;
+  }
+}
+inline std::uint32_t index_of(std::uint32_t entry) {
+  return entry & ~kCompactBits;
+}
 
 TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid, std::span<const VertexCodes> codes,
                    const assembly::Primitive& p) {
@@ -272,11 +291,14 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   thread_local TileBins kept_bins;
   thread_local std::vector<std::uint32_t> kept_owner;
   thread_local std::vector<std::vector<PreparedTriangle>> kept_records;
+  thread_local std::vector<std::vector<CompactTriangle>> kept_compact;
   thread_local std::vector<std::vector<PreparedFragment>> kept_fragments;
   thread_local std::vector<std::vector<PhongFragmentValues>> kept_phong_values;
   TileBins& bins = kept_bins;
   std::vector<std::uint32_t>& owner = kept_owner;
   std::vector<std::vector<PreparedTriangle>>& records = kept_records;
+  // The lanes' records of a flat or Gouraud draw (CompactTriangle), by chunk.
+  std::vector<std::vector<CompactTriangle>>& compact = kept_compact;
   std::vector<std::vector<PreparedFragment>>& fragments = kept_fragments;
   // Phong draws: the values of fragments[chunk][i] at phong_values[chunk][i].
   std::vector<std::vector<PhongFragmentValues>>& phong_values = kept_phong_values;
@@ -289,19 +311,24 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   // Tiny triangles settled kTinyBatch at a time in lanes (tiny_triangles.hpp), the rest one
   // at a time.
   const bool tiny_lanes = prepare && prepares_tiny_triangles(ctx);
+  // The lanes write compact records, but for Phong (CompactTriangle).
+  const bool compact_lanes = tiny_lanes && ctx.state.shading != ShadingModel::Phong;
   if (separate != nullptr && !prepare) return false;
   std::atomic<bool> needs_clipping{false};  // a separate triangle: drawn the usual way
   std::atomic<bool> bad_index{false};       // a primitive names a vertex beyond vertex_limit
   if (prepare && records.size() < chunks) records.resize(chunks);
+  if (compact_lanes && compact.size() < chunks) compact.resize(chunks);
   if (prepare && fragments.size() < chunks) fragments.resize(chunks);
   const bool phong_fragments = tiny_lanes && ctx.state.shading == ShadingModel::Phong;
   if (phong_fragments && phong_values.size() < chunks) phong_values.resize(chunks);
   std::vector<DrawStats> chunk_stats(chunks);
   // How many records each chunk prepared in the last draw, for claim_lines (kept by the
   // calling thread; each chunk writes its own entry).
-  thread_local std::vector<std::uint32_t> kept_last_records;
+  thread_local std::vector<std::uint32_t> kept_last_records, kept_last_compact;
   std::vector<std::uint32_t>& last_records = kept_last_records;
+  std::vector<std::uint32_t>& last_compact = kept_last_compact;
   if (prepare && last_records.size() < chunks) last_records.resize(chunks, 0);
+  if (compact_lanes && last_compact.size() < chunks) last_compact.resize(chunks, 0);
   // Two threads or more: a chunk's lines may have been read by another core.
   const bool claim = pass_threads(threads) > 1;
   parallel_for_range(chunks, 1, threads, [&](std::size_t first, std::size_t last) {
@@ -311,6 +338,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       DrawContext counting(ctx.state, ctx.target, chunk_stats[chunk]);
       static_cast<DrawConstants&>(counting) = ctx;
       std::vector<PreparedTriangle>* chunk_records = prepare ? &records[chunk] : nullptr;
+      std::vector<CompactTriangle>* chunk_compact = compact_lanes ? &compact[chunk] : nullptr;
       std::vector<PreparedFragment>* chunk_fragments = prepare ? &fragments[chunk] : nullptr;
       std::vector<PhongFragmentValues>* chunk_phong =
           phong_fragments ? &phong_values[chunk] : nullptr;
@@ -327,21 +355,27 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           claim_lines(chunk_phong->data(), chunk_phong->size() * sizeof(PhongFragmentValues));
         chunk_phong->clear();
       }
-      std::uint32_t prepared = 0;
-      if (claim && chunk_records != nullptr) {  // as many records as the last draw's
+      std::uint32_t prepared = 0, compacted = 0;  // records and compact records made
+      if (claim && chunk_records != nullptr) {    // as many records as the last draw's
         const std::size_t expected =
             std::min<std::size_t>(last_records[chunk], chunk_records->size());
         claim_lines(chunk_records->data(), expected * sizeof(PreparedTriangle));
       }
-      // The chunk's record count, for the next draw's claim_lines.
+      if (claim && chunk_compact != nullptr) {
+        const std::size_t expected =
+            std::min<std::size_t>(last_compact[chunk], chunk_compact->size());
+        claim_lines(chunk_compact->data(), expected * sizeof(CompactTriangle));
+      }
+      // The chunk's record counts, for the next draw's claim_lines.
       struct KeepCount {
         std::vector<std::uint32_t>* counts;
         std::size_t chunk;
-        const std::uint32_t& prepared;
+        const std::uint32_t& made;
         ~KeepCount() {
-          if (counts != nullptr) (*counts)[chunk] = prepared;
+          if (counts != nullptr) (*counts)[chunk] = made;
         }
-      } const keep_count{prepare ? &last_records : nullptr, chunk, prepared};
+      } const keep_count{prepare ? &last_records : nullptr, chunk, prepared},
+          keep_compact_count{compact_lanes ? &last_compact : nullptr, chunk, compacted};
       TinyFragments tiny;
       TinyBatch lanes;
       TinyCorners corners;
@@ -356,14 +390,25 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           chunk_records->resize(std::max(needed, 2 * chunk_records->size()));
         }
       };
-      // The primitives of `batch_corners` through the lanes, with their counts.
+      // The primitives of `batch_corners` through the lanes, with their counts: their records
+      // into the chunk's records, or its compact records.
       const auto settle_in_lanes = [&](const std::span<const VertexCodes> of,
                                        const TinyCorners& batch_corners, std::size_t n) {
-        make_room(n);
-        prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes,
-                               chunk_records->data() + prepared);
-        lanes_first_record = prepared;
-        prepared += lanes.records;
+        if (chunk_compact != nullptr) {
+          if (chunk_compact->size() < compacted + n) {
+            chunk_compact->resize(std::max(compacted + n, 2 * chunk_compact->size()));
+          }
+          prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes, nullptr,
+                                 chunk_compact->data() + compacted);
+          lanes_first_record = compacted;
+          compacted += lanes.records;
+        } else {
+          make_room(n);
+          prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes,
+                                 chunk_records->data() + prepared);
+          lanes_first_record = prepared;
+          prepared += lanes.records;
+        }
         DrawStats& counts = *counting.primitive_stats;
         counts.primitives_trivially_accepted += lanes.accepted;
         counts.triangles_culled += lanes.culled;
@@ -381,8 +426,13 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       const auto bin_settled = [&](std::size_t j) {
         if (lanes.outcome[j] == TinyOutcome::Prepared) {
           const std::uint32_t record = lanes_first_record + lanes.record_slot[j];
-          bins.add(chunk, tiles_of_bounds(grid, (*chunk_records)[record].bounds),
-                   kRecordBit | record);
+          if (chunk_compact != nullptr) {
+            bins.add(chunk, tiles_of_bounds(grid, (*chunk_compact)[record].bounds),
+                     kCompactBits | record);
+          } else {
+            bins.add(chunk, tiles_of_bounds(grid, (*chunk_records)[record].bounds),
+                     kRecordBit | record);
+          }
         } else if (lanes.outcome[j] == TinyOutcome::Fragments) {
           for (unsigned left = lanes.covered[j]; left != 0; left &= left - 1) {
             bin_fragment(lanes.fragment[std::countr_zero(left)][j]);
@@ -613,23 +663,42 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       // The entries before `asked_far` have had their records asked for into the second-level
       // cache (prefetch_prepared_triangle).
       std::size_t asked_far = 0;
+      // The run of entries of `kind` from bin[k] (at most kRecordRun) into run[0..], their
+      // records (of `made`) asked for into the first-level cache; returns its length.
+      const auto collect_run = [&](std::size_t k, EntryKind kind, const auto& made, auto* run) {
+        std::size_t n = 0;
+        for (; n < kRecordRun && k + n < bin.size() && kind_of(bin[k + n]) == kind; ++n) {
+          run[n] = &made[index_of(bin[k + n])];
+          prefetch_prepared_triangle(*run[n]);
+        }
+        return n;
+      };
       for (std::size_t k = 0; k < bin.size(); ++k) {
         const std::uint32_t entry = bin[k];
         for (const std::size_t end = std::min(k + kFarAhead, bin.size()); asked_far < end;
              ++asked_far) {
-          if (bin[asked_far] & kRecordBit) {
-            prefetch_prepared_triangle<2>(records[chunk][bin[asked_far] & ~kRecordBit]);
+          const std::uint32_t ahead = bin[asked_far];
+          if ((ahead & kRecordBit) == 0) continue;  // a fragment or a primitive
+          if (ahead & kFragmentBit) {
+            prefetch_prepared_triangle<2>(compact[chunk][index_of(ahead)]);
+          } else {
+            prefetch_prepared_triangle<2>(records[chunk][index_of(ahead)]);
           }
         }
+        // A bit test a kind, as before there were compact records: tiny_1m's tiles take a
+        // million fragment entries a frame.
+        if ((entry & kCompactBits) == kCompactBits) {
+          // The run of compact entries from here, in one call.
+          const CompactTriangle* run[kRecordRun];
+          const std::size_t n = collect_run(k, EntryKind::Compact, compact[chunk], run);
+          draw_compact_triangles(t, run, n);
+          k += n - 1;
+          continue;
+        }
         if (entry & kRecordBit) {
-          // The run of record entries from here: its small triangles in one call each stretch,
-          // their records asked for into the first-level cache first.
+          // The run of record entries from here: its small triangles in one call each stretch.
           const PreparedTriangle* run[kRecordRun];
-          std::size_t n = 0;
-          for (; n < kRecordRun && k + n < bin.size() && (bin[k + n] & kRecordBit); ++n) {
-            run[n] = &records[chunk][bin[k + n] & ~kRecordBit];
-            prefetch_prepared_triangle(*run[n]);
-          }
+          const std::size_t n = collect_run(k, EntryKind::Record, records[chunk], run);
           for (std::size_t drawn = 0; drawn < n;) {
             drawn += draw_prepared_small_triangles(t, run + drawn, n - drawn);
             if (drawn < n) draw_prepared_triangle(t, *run[drawn++]);
@@ -640,7 +709,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
         if (entry & kFragmentBit) {
           // The run of fragment entries from here, in bin order.
           std::size_t run = 1;
-          while (k + run < bin.size() && (bin[k + run] & kFragmentBit)) ++run;
+          while (k + run < bin.size() && kind_of(bin[k + run]) == EntryKind::Fragment) ++run;
           const std::vector<PreparedFragment>& made = fragments[chunk];
           if (phong_fragments) {  // queued with the records' Phong pixels, in bin order
             draw_phong_fragment_run(t, bin.data() + k, run, made, phong_values[chunk]);

@@ -9,6 +9,7 @@
 #include <hwy/highway.h>
 
 #include <cstddef>
+#include <type_traits>
 
 #include "cull/cull.hpp"
 #include "pipeline/fragment_lanes-inl.hpp"
@@ -215,17 +216,31 @@ HWY_INLINE Int32Vec bounded_difference(Int32Vec a, Int32Vec b) {
   return hn::Min(hn::Max(hn::Sub(a, b), hn::Set(di, -kBound)), hn::Set(di, kBound));
 }
 
-// The PreparedTriangle records of the `prepared` lanes (prepare_triangle's span_shading_of,
-// span_geometry_of and edges; the fields a flat, Gouraud or front-side Phong triangle's
-// shading reads) into
+// A record's shading fields (SpanTriangle's names: a CompactTriangle holds them itself), and
+// its small flag where it has one.
+HWY_INLINE SpanTriangle& triangle_fields(PreparedTriangle& r) {
+  return r.span;
+}
+HWY_INLINE CompactTriangle& triangle_fields(CompactTriangle& r) {
+  return r;
+}
+HWY_INLINE void mark_small(PreparedTriangle& r) {
+  r.small = true;
+}
+HWY_INLINE void mark_small(CompactTriangle&) {}
+
+// The records of the `prepared` lanes (prepare_triangle's span_shading_of, span_geometry_of
+// and edges; the fields a flat, Gouraud or front-side Phong triangle's shading reads) into
 // records[count++], the slot of each into slots[lane]: the lanes' values through arrays, a
-// record a lane. c = -(a x + b y) of each edge in 64 bits from the snapped corners.
+// record a lane. c = -(a x + b y) of each edge in 64 bits from the snapped corners. Records
+// are PreparedTriangle, or CompactTriangle for flat and Gouraud.
+template <class Record>
 HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int32Vec y[3],
                               const Int32Vec edge_a[3], const Int32Vec edge_b[3],
                               const Int32Vec bias[3], Int32Vec box_x0, Int32Vec box_x1,
                               Int32Vec box_y0, Int32Vec box_y1, const FloatVec base[3],
                               const FloatVec step_x[3], const FloatVec step_y[3], const Corner v[3],
-                              PixelVec flat, SpanShading shading, PreparedTriangle* records,
+                              PixelVec flat, SpanShading shading, Record* records,
                               std::uint32_t& count, std::uint8_t* slots) {
   const FloatTag df;
   const Int32Tag di;
@@ -264,8 +279,8 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
   for (std::size_t i = 0; i < hn::Lanes(df); ++i) {
     if (lane_bits[i] == 0) continue;
     slots[i] = static_cast<std::uint8_t>(count);
-    PreparedTriangle& r = records[count++];
-    SpanTriangle& t = r.span;
+    Record& r = records[count++];
+    auto& t = triangle_fields(r);
     t.weights.x0 = ints[15][i];
     t.weights.y0 = ints[17][i];
     for (int k = 0; k < 3; ++k) {
@@ -282,9 +297,11 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
     if (shading == SpanShading::Gouraud) {
       for (int value = 0; value < 12; ++value) t.vertex_values[value] = floats[15 + value][i];
     } else if (shading == SpanShading::Phong) {  // the front, as the lanes take no back faces
-      for (int value = 0; value < 18; ++value) t.vertex_values[value] = floats[27 + value][i];
-      t.side = 0;
-      t.flip_normal = false;
+      if constexpr (std::is_same_v<Record, PreparedTriangle>) {
+        for (int value = 0; value < 18; ++value) t.vertex_values[value] = floats[27 + value][i];
+        t.side = 0;
+        t.flip_normal = false;
+      }
     } else {
       t.flat_color = flat_lanes[i];
     }
@@ -295,13 +312,16 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
       if (ints[12 + k][i] != 0) r.edge_biases |= static_cast<std::uint8_t>(1u << k);
     }
     r.bounds = {ints[15][i], ints[17][i], ints[16][i], ints[18][i]};
-    r.small = true;  // within kMaxExtent, below kSmallTriangleSize (is_small)
+    mark_small(r);  // within kMaxExtent, below kSmallTriangleSize (is_small)
   }
 }
 
-void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
-                          const TinyCorners& corners, std::size_t n, TinyBatch& out,
-                          PreparedTriangle* records) {
+// PrepareTinyTriangles with its records of type Record: one loop for each, each with one
+// write_records.
+template <class Record>
+HWY_INLINE void prepare_tiny_triangles_into(const DrawContext& ctx, const VertexCodes* codes,
+                                            const TinyCorners& corners, std::size_t n,
+                                            TinyBatch& out, Record* records) {
   const FloatTag df;
   const Int32Tag di;
   const PixelTag du;
@@ -640,6 +660,16 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
   }
 }
 
+void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
+                          const TinyCorners& corners, std::size_t n, TinyBatch& out,
+                          PreparedTriangle* records, CompactTriangle* compact) {
+  if (compact != nullptr) {
+    prepare_tiny_triangles_into(ctx, codes, corners, n, out, compact);
+  } else {
+    prepare_tiny_triangles_into(ctx, codes, corners, n, out, records);
+  }
+}
+
 }  // namespace softgl::pipeline::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -657,8 +687,8 @@ bool prepares_tiny_triangles(const DrawContext& ctx) {
 
 void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes,
                             const TinyCorners& corners, std::size_t n, TinyBatch& out,
-                            PreparedTriangle* records) {
-  HWY_DYNAMIC_DISPATCH(PrepareTinyTriangles)(ctx, codes, corners, n, out, records);
+                            PreparedTriangle* records, CompactTriangle* compact) {
+  HWY_DYNAMIC_DISPATCH(PrepareTinyTriangles)(ctx, codes, corners, n, out, records, compact);
 }
 
 }  // namespace softgl::pipeline

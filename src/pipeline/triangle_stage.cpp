@@ -581,4 +581,17 @@ std::size_t draw_prepared_small_triangles(DrawContext& ctx,
   return drawn;
 }
 
+void draw_compact_triangles(DrawContext& ctx, const CompactTriangle* const* triangles,
+                            std::size_t count) {
+  // The lanes prepare them only for the half-space rasterizer (prepares_triangles).
+  std::uint64_t fragments = 0, passed = 0;
+  const SpanTarget target = span_target_of(ctx);
+  for (std::size_t drawn = 0; drawn < count;) {  // a run of one shading at a time
+    drawn += shade_compact_records(ctx.span_state, triangles + drawn, count - drawn, target,
+                                   &fragments, &passed);
+  }
+  ctx.stats.fragments_generated += fragments;
+  ctx.stats.fragments_passed_depth += passed;
+}
+
 }  // namespace softgl::pipeline
