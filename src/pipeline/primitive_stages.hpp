@@ -46,25 +46,30 @@ struct PreparedTriangle {
 };
 static_assert(sizeof(PreparedTriangle) <= 224, "a prepared triangle in 3.5 cache lines");
 
-// A small flat or Gouraud triangle the lanes prepared (tiny_triangles.hpp), in three cache
-// lines: the fields of PreparedTriangle that such a triangle's stamps read (the shading, its
-// weights, depth and colour planes or flat colour, the edges and the box), named as
-// SpanTriangle and PreparedTriangle name them so that the small triangles' loop takes either
-// (span_shading.cpp), without Phong's eye positions and normals (six more floats) and sides,
-// the flag a record that is always small needs, or the padding of a 224-byte record. The
-// bunny's 30,844 records a frame are written in pass 1 and read in pass 2, from memory or the
-// other core: three lines each instead of four (docs/PERFORMANCE.md, the sixteenth slice).
+// A small triangle the lanes prepared (tiny_triangles.hpp), in three cache lines: the fields
+// of SpanTriangle that its stamps read, under the same names, so that the small triangles'
+// loop takes either (span_shading.cpp), and its edges as that loop starts them
+// (SmallTriangleEdges: 32-bit values at the box's first pixel centre, the tie rule's bias
+// included, and 32-bit steps), in place of a PreparedTriangle's 64-bit edge functions, box,
+// bias bits and flags. What the lanes never make is a constant: no polygon offset
+// (prepares_tiny_triangles), the front side (they take no back faces), a small triangle. The
+// bunny's 30,844 records a frame are written in pass 1 and read in pass 2, from memory or from
+// the other core: three lines each, not four (docs/PERFORMANCE.md, the sixteenth slice).
 struct alignas(64) CompactTriangle {
-  raster::WeightPlanes weights;
+  raster::WeightPlanes weights;  // x0, y0: the box's first pixel
   float inv_w[3] = {};
   float z0 = 0.0f, dz1 = 0.0f, dz2 = 0.0f;
-  float depth_offset = 0.0f;     // no polygon offset in the lanes (prepares_tiny_triangles)
-  float vertex_values[12] = {};  // Gouraud: the colours, rgba at 4k..4k+3 (SpanTriangle)
+  float vertex_values[18] = {};  // SpanTriangle::vertex_values
   std::uint32_t flat_color = 0;  // flat: the packed colour of every fragment
-  SpanShading shading = SpanShading::Flat;  // Flat or Gouraud
-  std::uint8_t edge_biases = 0;
-  PreparedTriangle::Edge edge[3];
-  PixelRect bounds;
+  SpanShading shading = SpanShading::Flat;
+  std::int32_t origin[3] = {}, step_x[3] = {}, step_y[3] = {};  // SmallTriangleEdges'
+  std::int32_t x1 = 0, y1 = 0;                                  // the box's end
+  static constexpr float depth_offset = 0.0f;
+  static constexpr std::uint8_t side = 0;
+  static constexpr bool flip_normal = false;
+  static constexpr int kEyeNormals = SpanTriangle::kEyeNormals;
+
+  PixelRect bounds() const { return {weights.x0, weights.y0, x1, y1}; }
 };
 static_assert(sizeof(CompactTriangle) == 192, "a compact triangle in 3 cache lines");
 
@@ -137,6 +142,7 @@ std::size_t draw_prepared_small_triangles(DrawContext& ctx,
                                           const PreparedTriangle* const* triangles,
                                           std::size_t count);
 // draw_prepared_small_triangles for compact triangles (CompactTriangle): draws all `count`.
+// Phong pixels join ctx.phong_queue, as in draw_prepared_small_triangles.
 void draw_compact_triangles(DrawContext& ctx, const CompactTriangle* const* triangles,
                             std::size_t count);
 // The depth test and writes of prepared fragments fragment_at(0) .. fragment_at(count - 1) in

@@ -291,7 +291,8 @@ HWY_INLINE void flush_queued(const SpanState& state, PhongQueue& q, std::uint32_
 }
 
 // Makes the queue take the pixels of triangle t: a queue of the other side is lit first.
-HWY_INLINE void queue_side_of(const SpanState& state, const SpanTriangle& t, PhongQueue& q,
+template <class Triangle>
+HWY_INLINE void queue_side_of(const SpanState& state, const Triangle& t, PhongQueue& q,
                               std::uint32_t* color) {
   if (q.side == t.side && q.flip_normal == t.flip_normal) return;
   flush_queued(state, q, color);
@@ -304,14 +305,15 @@ HWY_INLINE void queue_side_of(const SpanState& state, const SpanTriangle& t, Pho
 // interpolates them); lights a batch when the queue holds one. Returns how many it queued.
 // A vector whose every lane passes (a whole block, mostly) is stored as it is: nothing to
 // compress.
-HWY_INLINE std::size_t queue_phong_lanes(const SpanState& state, const SpanTriangle& t,
+template <class Triangle>
+HWY_INLINE std::size_t queue_phong_lanes(const SpanState& state, const Triangle& t,
                                          const FloatVec perspective[3], FloatMask pass,
                                          hn::Vec<PixelTag> pixel, PhongQueue& q,
                                          std::uint32_t* color) {
   const FloatTag df;
   const PixelTag du;
   const Vec3Lanes point = interpolate3(perspective, t.vertex_values);
-  const Vec3Lanes normal = interpolate3(perspective, t.vertex_values + SpanTriangle::kEyeNormals);
+  const Vec3Lanes normal = interpolate3(perspective, t.vertex_values + Triangle::kEyeNormals);
   const FloatVec* values[6] = {&point.x, &point.y, &point.z, &normal.x, &normal.y, &normal.z};
   float* queued[6] = {q.point[0], q.point[1], q.point[2], q.normal[0], q.normal[1], q.normal[2]};
   std::size_t added = hn::Lanes(df);
@@ -752,7 +754,8 @@ std::uint64_t ShadeSmallTriangle(const SpanState& state, const SpanTriangle& t,
 }
 
 // A record's triangle for the small triangles' loop, and whether it is a small one: a
-// PreparedTriangle's SpanTriangle and flag; a CompactTriangle is both, always small.
+// PreparedTriangle's SpanTriangle and flag; a CompactTriangle is both, always small. Then its
+// edges over its box inside `writable` (false where that is empty).
 HWY_INLINE const SpanTriangle& triangle_of(const PreparedTriangle& r) {
   return r.span;
 }
@@ -763,6 +766,44 @@ HWY_INLINE const CompactTriangle& triangle_of(const CompactTriangle& r) {
   return r;
 }
 HWY_INLINE bool is_small(const CompactTriangle&) {
+  return true;
+}
+// draw_prepared_triangle's edges and raster::EdgeWalk at the box's first centre: exact in 32
+// bits for a small triangle (SmallTriangleEdges).
+HWY_INLINE bool small_edges_of(const PreparedTriangle& r, const PixelRect& writable,
+                               SmallTriangleEdges& e) {
+  const PixelRect box = raster::intersect(r.bounds, writable);
+  if (box.x0 >= box.x1 || box.y0 >= box.y1) return false;
+  e = {box.x0, box.y0, box.x1, box.y1, {}, {}, {}};
+  const std::int64_t px0 = raster::pixel_center_fixed(box.x0);
+  const std::int64_t py0 = raster::pixel_center_fixed(box.y0);
+  for (int i = 0; i < 3; ++i) {
+    const PreparedTriangle::Edge& edge = r.edge[i];
+    const std::int64_t bias = (r.edge_biases >> i) & 1u ? -1 : 0;
+    e.origin[i] = static_cast<std::int32_t>(std::int64_t{edge.a} * px0 +
+                                            std::int64_t{edge.b} * py0 + edge.c + bias);
+    e.step_x[i] = static_cast<std::int32_t>(std::int64_t{edge.a} * raster::kSubpixelScale);
+    e.step_y[i] = static_cast<std::int32_t>(std::int64_t{edge.b} * raster::kSubpixelScale);
+  }
+  return true;
+}
+// A compact triangle holds them at its box's first centre: moved to the first centre inside
+// `writable` in wrapping 32-bit sums, congruent modulo 2^32 to the 64-bit values the
+// PreparedTriangle overload truncates, so the same bits.
+HWY_INLINE bool small_edges_of(const CompactTriangle& r, const PixelRect& writable,
+                               SmallTriangleEdges& e) {
+  const PixelRect box = raster::intersect(r.bounds(), writable);
+  if (box.x0 >= box.x1 || box.y0 >= box.y1) return false;
+  e = {box.x0, box.y0, box.x1, box.y1, {}, {}, {}};
+  const auto columns = static_cast<std::uint32_t>(box.x0 - r.weights.x0);
+  const auto rows = static_cast<std::uint32_t>(box.y0 - r.weights.y0);
+  for (int i = 0; i < 3; ++i) {
+    e.origin[i] = static_cast<std::int32_t>(static_cast<std::uint32_t>(r.origin[i]) +
+                                            static_cast<std::uint32_t>(r.step_x[i]) * columns +
+                                            static_cast<std::uint32_t>(r.step_y[i]) * rows);
+    e.step_x[i] = r.step_x[i];
+    e.step_y[i] = r.step_y[i];
+  }
   return true;
 }
 
@@ -778,21 +819,8 @@ HWY_INLINE std::size_t shade_small_records_as(const SpanState& state, const Reco
   for (; k < count; ++k) {
     const Record& r = *records[k];
     if (!is_small(r) || triangle_of(r).shading != kShading) break;
-    // draw_prepared_triangle's edges and raster::EdgeWalk at the box's first centre: exact in
-    // 32 bits for a small triangle (SmallTriangleEdges).
-    const PixelRect box = raster::intersect(r.bounds, writable);
-    if (box.x0 >= box.x1 || box.y0 >= box.y1) continue;
-    SmallTriangleEdges e{box.x0, box.y0, box.x1, box.y1, {}, {}, {}};
-    const std::int64_t px0 = raster::pixel_center_fixed(box.x0);
-    const std::int64_t py0 = raster::pixel_center_fixed(box.y0);
-    for (int i = 0; i < 3; ++i) {
-      const PreparedTriangle::Edge& edge = r.edge[i];
-      const std::int64_t bias = (r.edge_biases >> i) & 1u ? -1 : 0;
-      e.origin[i] = static_cast<std::int32_t>(std::int64_t{edge.a} * px0 +
-                                              std::int64_t{edge.b} * py0 + edge.c + bias);
-      e.step_x[i] = static_cast<std::int32_t>(std::int64_t{edge.a} * raster::kSubpixelScale);
-      e.step_y[i] = static_cast<std::int32_t>(std::int64_t{edge.b} * raster::kSubpixelScale);
-    }
+    SmallTriangleEdges e;
+    if (!small_edges_of(r, writable, e)) continue;
     std::uint64_t generated = 0;
     *passed +=
         shade_small_triangle_as<kShading>(state, triangle_of(r), e, target, &generated, queue);
@@ -813,15 +841,13 @@ std::size_t ShadeSmallRecords(const SpanState& state, const PreparedTriangle* co
 
 std::size_t ShadeCompactRecords(const SpanState& state, const CompactTriangle* const* records,
                                 std::size_t count, const SpanTarget& target,
-                                std::uint64_t* fragments, std::uint64_t* passed) {
+                                std::uint64_t* fragments, std::uint64_t* passed,
+                                PhongQueue* queue) {
   if (count == 0) return 0;
-  // Flat or Gouraud only (CompactTriangle): no Phong queue.
-  if (records[0]->shading == SpanShading::Flat) {
-    return shade_small_records_as<SpanShading::Flat>(state, records, count, target, fragments,
-                                                     passed, nullptr);
-  }
-  return shade_small_records_as<SpanShading::Gouraud>(state, records, count, target, fragments,
-                                                      passed, nullptr);
+  return with_shading(records[0]->shading, [&](auto shading) {
+    return static_cast<std::uint64_t>(shade_small_records_as<decltype(shading)::value>(
+        state, records, count, target, fragments, passed, queue));
+  });
 }
 
 std::size_t PhongBatchPixels() {
@@ -880,9 +906,10 @@ std::size_t shade_small_records(const SpanState& state, const PreparedTriangle* 
 
 std::size_t shade_compact_records(const SpanState& state, const CompactTriangle* const* records,
                                   std::size_t count, const SpanTarget& target,
-                                  std::uint64_t* fragments, std::uint64_t* passed) {
-  return HWY_DYNAMIC_DISPATCH(ShadeCompactRecords)(state, records, count, target, fragments,
-                                                   passed);
+                                  std::uint64_t* fragments, std::uint64_t* passed,
+                                  PhongQueue* phong_queue) {
+  return HWY_DYNAMIC_DISPATCH(ShadeCompactRecords)(state, records, count, target, fragments, passed,
+                                                   phong_queue);
 }
 
 void flush_phong_queue(const SpanState& state, PhongQueue& queue, std::uint32_t* color) {

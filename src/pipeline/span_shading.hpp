@@ -149,11 +149,12 @@ std::size_t shade_small_records(const SpanState& state, const PreparedTriangle* 
 
 struct CompactTriangle;  // primitive_stages.hpp
 
-// shade_small_records for compact triangles (flat or Gouraud, all of one shading, all small):
-// shades all `count`, returns count.
+// shade_small_records for compact triangles (all small): shades records[0], records[1], ...
+// for as long as they are of the first one's shading; returns how many.
 std::size_t shade_compact_records(const SpanState& state, const CompactTriangle* const* records,
                                   std::size_t count, const SpanTarget& target,
-                                  std::uint64_t* fragments, std::uint64_t* passed);
+                                  std::uint64_t* fragments, std::uint64_t* passed,
+                                  PhongQueue* phong_queue);
 
 // Shades every pixel of `spans` (the runs of one triangle). Returns how many passed the depth
 // test. Phong pixels join `phong_queue` as in shade_small_triangle.

@@ -297,7 +297,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   TileBins& bins = kept_bins;
   std::vector<std::uint32_t>& owner = kept_owner;
   std::vector<std::vector<PreparedTriangle>>& records = kept_records;
-  // The lanes' records of a flat or Gouraud draw (CompactTriangle), by chunk.
+  // The lanes' records (CompactTriangle), by chunk; `records` are prepare_triangle's.
   std::vector<std::vector<CompactTriangle>>& compact = kept_compact;
   std::vector<std::vector<PreparedFragment>>& fragments = kept_fragments;
   // Phong draws: the values of fragments[chunk][i] at phong_values[chunk][i].
@@ -311,13 +311,11 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   // Tiny triangles settled kTinyBatch at a time in lanes (tiny_triangles.hpp), the rest one
   // at a time.
   const bool tiny_lanes = prepare && prepares_tiny_triangles(ctx);
-  // The lanes write compact records, but for Phong (CompactTriangle).
-  const bool compact_lanes = tiny_lanes && ctx.state.shading != ShadingModel::Phong;
   if (separate != nullptr && !prepare) return false;
   std::atomic<bool> needs_clipping{false};  // a separate triangle: drawn the usual way
   std::atomic<bool> bad_index{false};       // a primitive names a vertex beyond vertex_limit
   if (prepare && records.size() < chunks) records.resize(chunks);
-  if (compact_lanes && compact.size() < chunks) compact.resize(chunks);
+  if (tiny_lanes && compact.size() < chunks) compact.resize(chunks);
   if (prepare && fragments.size() < chunks) fragments.resize(chunks);
   const bool phong_fragments = tiny_lanes && ctx.state.shading == ShadingModel::Phong;
   if (phong_fragments && phong_values.size() < chunks) phong_values.resize(chunks);
@@ -328,7 +326,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   std::vector<std::uint32_t>& last_records = kept_last_records;
   std::vector<std::uint32_t>& last_compact = kept_last_compact;
   if (prepare && last_records.size() < chunks) last_records.resize(chunks, 0);
-  if (compact_lanes && last_compact.size() < chunks) last_compact.resize(chunks, 0);
+  if (tiny_lanes && last_compact.size() < chunks) last_compact.resize(chunks, 0);
   // Two threads or more: a chunk's lines may have been read by another core.
   const bool claim = pass_threads(threads) > 1;
   parallel_for_range(chunks, 1, threads, [&](std::size_t first, std::size_t last) {
@@ -338,7 +336,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       DrawContext counting(ctx.state, ctx.target, chunk_stats[chunk]);
       static_cast<DrawConstants&>(counting) = ctx;
       std::vector<PreparedTriangle>* chunk_records = prepare ? &records[chunk] : nullptr;
-      std::vector<CompactTriangle>* chunk_compact = compact_lanes ? &compact[chunk] : nullptr;
+      std::vector<CompactTriangle>* chunk_compact = tiny_lanes ? &compact[chunk] : nullptr;
       std::vector<PreparedFragment>* chunk_fragments = prepare ? &fragments[chunk] : nullptr;
       std::vector<PhongFragmentValues>* chunk_phong =
           phong_fragments ? &phong_values[chunk] : nullptr;
@@ -375,11 +373,11 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           if (counts != nullptr) (*counts)[chunk] = made;
         }
       } const keep_count{prepare ? &last_records : nullptr, chunk, prepared},
-          keep_compact_count{compact_lanes ? &last_compact : nullptr, chunk, compacted};
+          keep_compact_count{tiny_lanes ? &last_compact : nullptr, chunk, compacted};
       TinyFragments tiny;
       TinyBatch lanes;
       TinyCorners corners;
-      std::uint32_t lanes_first_record = 0;  // the batch's first record
+      std::uint32_t lanes_first_record = 0;  // the batch's first compact record
       // Room for `more` records after the prepared ones. The chunk's records grow to what its
       // draws prepare and are kept, overwritten, by later draws: room for every primitive of
       // the chunk was 224 bytes a primitive (195 MB for the dragon, which prepares 16k
@@ -390,25 +388,17 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
           chunk_records->resize(std::max(needed, 2 * chunk_records->size()));
         }
       };
-      // The primitives of `batch_corners` through the lanes, with their counts: their records
-      // into the chunk's records, or its compact records.
+      // The primitives of `batch_corners` through the lanes, with their counts, their records
+      // into the chunk's compact records (grown as make_room grows the others).
       const auto settle_in_lanes = [&](const std::span<const VertexCodes> of,
                                        const TinyCorners& batch_corners, std::size_t n) {
-        if (chunk_compact != nullptr) {
-          if (chunk_compact->size() < compacted + n) {
-            chunk_compact->resize(std::max(compacted + n, 2 * chunk_compact->size()));
-          }
-          prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes, nullptr,
-                                 chunk_compact->data() + compacted);
-          lanes_first_record = compacted;
-          compacted += lanes.records;
-        } else {
-          make_room(n);
-          prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes,
-                                 chunk_records->data() + prepared);
-          lanes_first_record = prepared;
-          prepared += lanes.records;
+        if (chunk_compact->size() < compacted + n) {
+          chunk_compact->resize(std::max(compacted + n, 2 * chunk_compact->size()));
         }
+        prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes,
+                               chunk_compact->data() + compacted);
+        lanes_first_record = compacted;
+        compacted += lanes.records;
         DrawStats& counts = *counting.primitive_stats;
         counts.primitives_trivially_accepted += lanes.accepted;
         counts.triangles_culled += lanes.culled;
@@ -426,13 +416,8 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
       const auto bin_settled = [&](std::size_t j) {
         if (lanes.outcome[j] == TinyOutcome::Prepared) {
           const std::uint32_t record = lanes_first_record + lanes.record_slot[j];
-          if (chunk_compact != nullptr) {
-            bins.add(chunk, tiles_of_bounds(grid, (*chunk_compact)[record].bounds),
-                     kCompactBits | record);
-          } else {
-            bins.add(chunk, tiles_of_bounds(grid, (*chunk_records)[record].bounds),
-                     kRecordBit | record);
-          }
+          bins.add(chunk, tiles_of_bounds(grid, (*chunk_compact)[record].bounds()),
+                   kCompactBits | record);
         } else if (lanes.outcome[j] == TinyOutcome::Fragments) {
           for (unsigned left = lanes.covered[j]; left != 0; left &= left - 1) {
             bin_fragment(lanes.fragment[std::countr_zero(left)][j]);

@@ -9,7 +9,6 @@
 #include <hwy/highway.h>
 
 #include <cstddef>
-#include <type_traits>
 
 #include "cull/cull.hpp"
 #include "pipeline/fragment_lanes-inl.hpp"
@@ -216,31 +215,18 @@ HWY_INLINE Int32Vec bounded_difference(Int32Vec a, Int32Vec b) {
   return hn::Min(hn::Max(hn::Sub(a, b), hn::Set(di, -kBound)), hn::Set(di, kBound));
 }
 
-// A record's shading fields (SpanTriangle's names: a CompactTriangle holds them itself), and
-// its small flag where it has one.
-HWY_INLINE SpanTriangle& triangle_fields(PreparedTriangle& r) {
-  return r.span;
-}
-HWY_INLINE CompactTriangle& triangle_fields(CompactTriangle& r) {
-  return r;
-}
-HWY_INLINE void mark_small(PreparedTriangle& r) {
-  r.small = true;
-}
-HWY_INLINE void mark_small(CompactTriangle&) {}
-
 // The records of the `prepared` lanes (prepare_triangle's span_shading_of, span_geometry_of
 // and edges; the fields a flat, Gouraud or front-side Phong triangle's shading reads) into
 // records[count++], the slot of each into slots[lane]: the lanes' values through arrays, a
-// record a lane. c = -(a x + b y) of each edge in 64 bits from the snapped corners. Records
-// are PreparedTriangle, or CompactTriangle for flat and Gouraud.
-template <class Record>
+// record a lane. Each edge at the box's first pixel centre as shade_small_records starts a
+// PreparedTriangle's (SmallTriangleEdges): a (px - x) + b (py - y) + bias in 64 bits from the
+// snapped corners, truncated to 32.
 HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int32Vec y[3],
                               const Int32Vec edge_a[3], const Int32Vec edge_b[3],
                               const Int32Vec bias[3], Int32Vec box_x0, Int32Vec box_x1,
                               Int32Vec box_y0, Int32Vec box_y1, const FloatVec base[3],
                               const FloatVec step_x[3], const FloatVec step_y[3], const Corner v[3],
-                              PixelVec flat, SpanShading shading, Record* records,
+                              PixelVec flat, SpanShading shading, CompactTriangle* records,
                               std::uint32_t& count, std::uint8_t* slots) {
   const FloatTag df;
   const Int32Tag di;
@@ -279,8 +265,7 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
   for (std::size_t i = 0; i < hn::Lanes(df); ++i) {
     if (lane_bits[i] == 0) continue;
     slots[i] = static_cast<std::uint8_t>(count);
-    Record& r = records[count++];
-    auto& t = triangle_fields(r);
+    CompactTriangle& t = records[count++];
     t.weights.x0 = ints[15][i];
     t.weights.y0 = ints[17][i];
     for (int k = 0; k < 3; ++k) {
@@ -292,36 +277,32 @@ HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int
     t.z0 = floats[12][i];
     t.dz1 = floats[13][i];
     t.dz2 = floats[14][i];
-    t.depth_offset = 0.0f;  // no polygon offset (prepares_tiny_triangles)
-    t.shading = shading;
+    t.shading = shading;  // no polygon offset (prepares_tiny_triangles), the front side
     if (shading == SpanShading::Gouraud) {
       for (int value = 0; value < 12; ++value) t.vertex_values[value] = floats[15 + value][i];
     } else if (shading == SpanShading::Phong) {  // the front, as the lanes take no back faces
-      if constexpr (std::is_same_v<Record, PreparedTriangle>) {
-        for (int value = 0; value < 18; ++value) t.vertex_values[value] = floats[27 + value][i];
-        t.side = 0;
-        t.flip_normal = false;
-      }
+      for (int value = 0; value < 18; ++value) t.vertex_values[value] = floats[27 + value][i];
     } else {
       t.flat_color = flat_lanes[i];
     }
-    r.edge_biases = 0;
+    const std::int64_t px0 = raster::pixel_center_fixed(ints[15][i]);
+    const std::int64_t py0 = raster::pixel_center_fixed(ints[17][i]);
     for (int k = 0; k < 3; ++k) {
-      const std::int32_t a = ints[6 + k][i], b = ints[9 + k][i];
-      r.edge[k] = {a, b, -(std::int64_t{a} * ints[k][i] + std::int64_t{b} * ints[3 + k][i])};
-      if (ints[12 + k][i] != 0) r.edge_biases |= static_cast<std::uint8_t>(1u << k);
+      const std::int64_t a = ints[6 + k][i], b = ints[9 + k][i];
+      const std::int64_t bias = ints[12 + k][i] != 0 ? -1 : 0;
+      t.origin[k] =
+          static_cast<std::int32_t>(a * (px0 - ints[k][i]) + b * (py0 - ints[3 + k][i]) + bias);
+      t.step_x[k] = static_cast<std::int32_t>(a * raster::kSubpixelScale);
+      t.step_y[k] = static_cast<std::int32_t>(b * raster::kSubpixelScale);
     }
-    r.bounds = {ints[15][i], ints[17][i], ints[16][i], ints[18][i]};
-    mark_small(r);  // within kMaxExtent, below kSmallTriangleSize (is_small)
+    t.x1 = ints[16][i];  // within kMaxExtent, below kSmallTriangleSize (is_small)
+    t.y1 = ints[18][i];
   }
 }
 
-// PrepareTinyTriangles with its records of type Record: one loop for each, each with one
-// write_records.
-template <class Record>
-HWY_INLINE void prepare_tiny_triangles_into(const DrawContext& ctx, const VertexCodes* codes,
-                                            const TinyCorners& corners, std::size_t n,
-                                            TinyBatch& out, Record* records) {
+void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
+                          const TinyCorners& corners, std::size_t n, TinyBatch& out,
+                          CompactTriangle* records) {
   const FloatTag df;
   const Int32Tag di;
   const PixelTag du;
@@ -660,16 +641,6 @@ HWY_INLINE void prepare_tiny_triangles_into(const DrawContext& ctx, const Vertex
   }
 }
 
-void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
-                          const TinyCorners& corners, std::size_t n, TinyBatch& out,
-                          PreparedTriangle* records, CompactTriangle* compact) {
-  if (compact != nullptr) {
-    prepare_tiny_triangles_into(ctx, codes, corners, n, out, compact);
-  } else {
-    prepare_tiny_triangles_into(ctx, codes, corners, n, out, records);
-  }
-}
-
 }  // namespace softgl::pipeline::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -687,8 +658,8 @@ bool prepares_tiny_triangles(const DrawContext& ctx) {
 
 void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes,
                             const TinyCorners& corners, std::size_t n, TinyBatch& out,
-                            PreparedTriangle* records, CompactTriangle* compact) {
-  HWY_DYNAMIC_DISPATCH(PrepareTinyTriangles)(ctx, codes, corners, n, out, records, compact);
+                            CompactTriangle* records) {
+  HWY_DYNAMIC_DISPATCH(PrepareTinyTriangles)(ctx, codes, corners, n, out, records);
 }
 
 }  // namespace softgl::pipeline

@@ -32,8 +32,7 @@ enum class TinyOutcome : std::uint8_t {
   Finished,   // nothing to draw (trivially rejected, culled, degenerate, off the target,
               // no centre)
   Fragments,  // fragment[s][i] for each bit s of covered[i], in that order
-  Prepared,   // records[record_slot[i]] (or compact[...]) holds it, as Preparation::Prepared's
-              // `out`
+  Prepared,   // records[record_slot[i]] holds it (CompactTriangle)
 };
 
 struct TinyBatch {
@@ -76,12 +75,11 @@ bool prepares_tiny_triangles(const DrawContext& ctx);
 // The primitives i = 0..n-1 (n <= kTinyBatch) of `corners`, with their vertices' window
 // vertices in ctx.window_vertices and codes in `codes`, into `out`; the records of the
 // Prepared ones into records[0 .. out.records - 1] (room for n), in primitive order, written
-// in place (a copy through the batch cost the bunny 5% of its frame); with `compact` (a flat
-// or Gouraud draw's) into compact[0 ..] instead, CompactTriangle records, and `records` is
-// not written. A flat triangle whose provoking vertex is not one of its corners is the scalar
+// in place (a copy through the batch cost the bunny 5% of its frame), as CompactTriangle
+// records. A flat triangle whose provoking vertex is not one of its corners is the scalar
 // path's (its colour is in the varyings).
 void prepare_tiny_triangles(const DrawContext& ctx, const VertexCodes* codes,
                             const TinyCorners& corners, std::size_t n, TinyBatch& out,
-                            PreparedTriangle* records, CompactTriangle* compact = nullptr);
+                            CompactTriangle* records);
 
 }  // namespace softgl::pipeline

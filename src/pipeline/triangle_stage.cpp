@@ -588,10 +588,11 @@ void draw_compact_triangles(DrawContext& ctx, const CompactTriangle* const* tria
   const SpanTarget target = span_target_of(ctx);
   for (std::size_t drawn = 0; drawn < count;) {  // a run of one shading at a time
     drawn += shade_compact_records(ctx.span_state, triangles + drawn, count - drawn, target,
-                                   &fragments, &passed);
+                                   &fragments, &passed, &ctx.phong_queue);
   }
   ctx.stats.fragments_generated += fragments;
   ctx.stats.fragments_passed_depth += passed;
+  if (!ctx.keep_phong_queue) flush_phong_queue(ctx);
 }
 
 }  // namespace softgl::pipeline
