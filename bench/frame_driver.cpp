@@ -123,22 +123,30 @@ void print_targets(const std::vector<CaseResult>& rows, int threads, int width, 
     }
     return nullptr;
   };
+  // Each mode's `ratio` at least least_ratio (and softgl's median frame in ms_mode at most
+  // most_ms), the ratio `beside` (if any) shown after it, unjudged; not measured where a row
+  // or its ratio is missing.
   const auto check = [&](const std::string& what, const std::string& scene,
                          const std::vector<std::string>& modes, double least_ratio, double most_ms,
-                         const std::string& ms_mode) {
+                         const std::string& ms_mode, double CaseResult::*ratio = &CaseResult::ratio,
+                         double CaseResult::*beside = nullptr, const char* beside_name = "") {
     std::string measured;
     bool met = true, complete = true;
     for (const std::string& mode : modes) {
       const CaseResult* r = find(scene, mode);
-      if (r == nullptr) {
+      if (r == nullptr || std::isnan(r->*ratio)) {
         complete = false;
         continue;
       }
-      char part[96];
+      char part[128];
       std::snprintf(part, sizeof part, "%s%s %.2fx", measured.empty() ? "" : ", ", mode.c_str(),
-                    r->ratio);
+                    r->*ratio);
       measured += part;
-      met = met && r->ratio >= least_ratio;
+      met = met && r->*ratio >= least_ratio;
+      if (beside != nullptr && !std::isnan(r->*beside)) {
+        std::snprintf(part, sizeof part, " (%s %.2fx)", beside_name, r->*beside);
+        measured += part;
+      }
       if (mode == ms_mode) {
         std::snprintf(part, sizeof part, " (%.2f ms)", r->softgl_ms);
         measured += part;
@@ -177,29 +185,10 @@ void print_targets(const std::vector<CaseResult>& rows, int threads, int width, 
                             : (least->scaling >= 1.7 ? "met" : "NOT met"),
                 least->scene.c_str(), least->mode.c_str(), least->scaling);
   }
-  // Faster than TinyGL on the bunny in every mode: judged on the run's threads, the
-  // one-thread ratios shown beside them (TinyGL draws on one thread).
-  std::string tinygl;
-  bool tinygl_met = true, tinygl_complete = true;
-  for (const std::string& mode : all) {
-    const CaseResult* r = find("bunny", mode);
-    if (r == nullptr || std::isnan(r->tinygl_ratio)) {
-      tinygl_complete = false;
-      continue;
-    }
-    char part[128];
-    std::snprintf(part, sizeof part, "%s%s %.2fx", tinygl.empty() ? "" : ", ", mode.c_str(),
-                  r->tinygl_ratio);
-    tinygl += part;
-    if (!std::isnan(r->tinygl_one_thread_ratio)) {
-      std::snprintf(part, sizeof part, " (one thread %.2fx)", r->tinygl_one_thread_ratio);
-      tinygl += part;
-    }
-    tinygl_met = tinygl_met && r->tinygl_ratio > 1.0;
-  }
-  std::printf("- bunny faster than TinyGL in every mode: %s%s\n",
-              !tinygl_complete ? "not measured (--tinygl)" : (tinygl_met ? "met" : "NOT met"),
-              tinygl.empty() ? "" : (" — " + tinygl).c_str());
+  // Faster than TinyGL on the bunny in every mode: judged on the run's threads (a ratio above
+  // 1), the one-thread ratios shown beside them (TinyGL draws on one thread).
+  check("bunny faster than TinyGL in every mode", "bunny", all, std::nextafter(1.0, 2.0), INFINITY,
+        "", &CaseResult::tinygl_ratio, &CaseResult::tinygl_one_thread_ratio, "one thread");
 }
 
 }  // namespace

@@ -676,8 +676,7 @@ HWY_INLINE std::uint64_t shade_stamps(const SpanState& state, const Triangle& t,
   return passed;
 }
 
-// ShadeSmallTriangle for a triangle shaded as kShading: a SpanTriangle, or a CompactTriangle
-// (flat or Gouraud).
+// ShadeSmallTriangle for a triangle shaded as kShading: a SpanTriangle, or a CompactTriangle.
 template <SpanShading kShading, class Triangle>
 HWY_INLINE std::uint64_t shade_small_triangle_as(const SpanState& state, const Triangle& t,
                                                  const SmallTriangleEdges& e,
@@ -829,25 +828,32 @@ HWY_INLINE std::size_t shade_small_records_as(const SpanState& state, const Reco
   return k;
 }
 
+// shade_small_records_as for the shading of the first record (ShadeSmallRecords,
+// ShadeCompactRecords).
+template <class Record>
+HWY_INLINE std::size_t shade_records_of_first_shading(const SpanState& state,
+                                                      const Record* const* records,
+                                                      std::size_t count, const SpanTarget& target,
+                                                      std::uint64_t* fragments,
+                                                      std::uint64_t* passed, PhongQueue* queue) {
+  if (count == 0) return 0;
+  return with_shading(triangle_of(*records[0]).shading, [&](auto shading) {
+    return shade_small_records_as<decltype(shading)::value>(state, records, count, target,
+                                                            fragments, passed, queue);
+  });
+}
+
 std::size_t ShadeSmallRecords(const SpanState& state, const PreparedTriangle* const* records,
                               std::size_t count, const SpanTarget& target, std::uint64_t* fragments,
                               std::uint64_t* passed, PhongQueue* queue) {
-  if (count == 0) return 0;
-  return with_shading(records[0]->span.shading, [&](auto shading) {
-    return static_cast<std::uint64_t>(shade_small_records_as<decltype(shading)::value>(
-        state, records, count, target, fragments, passed, queue));
-  });
+  return shade_records_of_first_shading(state, records, count, target, fragments, passed, queue);
 }
 
 std::size_t ShadeCompactRecords(const SpanState& state, const CompactTriangle* const* records,
                                 std::size_t count, const SpanTarget& target,
                                 std::uint64_t* fragments, std::uint64_t* passed,
                                 PhongQueue* queue) {
-  if (count == 0) return 0;
-  return with_shading(records[0]->shading, [&](auto shading) {
-    return static_cast<std::uint64_t>(shade_small_records_as<decltype(shading)::value>(
-        state, records, count, target, fragments, passed, queue));
-  });
+  return shade_records_of_first_shading(state, records, count, target, fragments, passed, queue);
 }
 
 std::size_t PhongBatchPixels() {
