@@ -214,7 +214,8 @@ void draw(const DrawCall& call, Framebuffer& target, DrawStats* stats_out,
   if (!window_alone) vertices.resize(vertex_total);
   codes.resize(vertex_total);
   window_vertices.resize(vertex_total);
-  const vertex::ScreenOutputs screen{&mapping, codes.data(), window_vertices.data()};
+  const vertex::ScreenOutputs screen{&mapping, codes.data(), window_vertices.data(), 0,
+                                     pipeline::pass_threads(threads) > 1};
   // Whether any vertex is outside the view volume or a user plane, and whether any is beyond
   // the guard band (clipping), from each batch's codes while they are in the cache.
   std::atomic<unsigned> outside_bits{0}, clipping_bits{0};

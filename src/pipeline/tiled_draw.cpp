@@ -85,6 +85,12 @@ TileRange tiles_of(const DrawContext& ctx, const TileGrid& grid, std::span<const
   return tiles_of_bounds(grid, box);
 }
 
+// On two threads or more, pass 1 asks for the lines of the compact records this many
+// records ahead of the lanes' next batch to be written (ask_lines_for_writing): the last
+// draw's pass 2 may have read them on another core. About two batches' records (bunny
+// Gouraud, two threads: 8 to 24 ahead measured alike, 16 the best by a little).
+constexpr std::size_t kCompactAskedAhead = 16;
+
 // A run of a bin's record entries is drawn by one call (draw_prepared_small_triangles),
 // up to this many at a time.
 constexpr std::size_t kRecordRun = 32;
@@ -320,8 +326,8 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   const bool phong_fragments = tiny_lanes && ctx.state.shading == ShadingModel::Phong;
   if (phong_fragments && phong_values.size() < chunks) phong_values.resize(chunks);
   std::vector<DrawStats> chunk_stats(chunks);
-  // How many records each chunk prepared in the last draw, for claim_lines (kept by the
-  // calling thread; each chunk writes its own entry).
+  // How many records each chunk prepared in the last draw, for claim_lines and
+  // ask_lines_for_writing (kept by the calling thread; each chunk writes its own entry).
   thread_local std::vector<std::uint32_t> kept_last_records, kept_last_compact;
   std::vector<std::uint32_t>& last_records = kept_last_records;
   std::vector<std::uint32_t>& last_compact = kept_last_compact;
@@ -359,12 +365,10 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
             std::min<std::size_t>(last_records[chunk], chunk_records->size());
         claim_lines(chunk_records->data(), expected * sizeof(PreparedTriangle));
       }
-      if (claim && chunk_compact != nullptr) {
-        const std::size_t expected =
-            std::min<std::size_t>(last_compact[chunk], chunk_compact->size());
-        claim_lines(chunk_compact->data(), expected * sizeof(CompactTriangle));
-      }
-      // The chunk's record counts, for the next draw's claim_lines.
+      // The compact records before `asked_for` have had their lines asked for writing
+      // (settle_in_lanes).
+      std::size_t asked_for = 0;
+      // The chunk's record counts, for the next draw's claims.
       struct KeepCount {
         std::vector<std::uint32_t>* counts;
         std::size_t chunk;
@@ -394,6 +398,17 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
                                        const TinyCorners& batch_corners, std::size_t n) {
         if (chunk_compact->size() < compacted + n) {
           chunk_compact->resize(std::max(compacted + n, 2 * chunk_compact->size()));
+        }
+        if (claim) {  // the lines of the records kCompactAskedAhead ahead, as far as the last
+                      // draw's (the others no other core has read)
+          const std::size_t ahead =
+              std::min({compacted + kCompactAskedAhead, std::size_t{last_compact[chunk]},
+                        chunk_compact->size()});
+          if (asked_for < ahead) {
+            ask_lines_for_writing(chunk_compact->data() + asked_for,
+                                  (ahead - asked_for) * sizeof(CompactTriangle));
+            asked_for = ahead;
+          }
         }
         prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes,
                                chunk_compact->data() + compacted);

@@ -14,6 +14,8 @@
 #include <functional>
 #include <vector>
 
+#include "core/cache_lines.hpp"
+
 namespace softgl::pipeline {
 
 // Work items in per-thread lists: list s holds items[starts[s]] .. items[starts[s + 1] - 1].
@@ -49,17 +51,5 @@ inline std::size_t range_run_start(std::size_t blocks, std::size_t runs, std::si
 // once.
 void parallel_for_range(std::size_t count, std::size_t grain, int threads,
                         const std::function<void(std::size_t, std::size_t)>& body);
-
-// Claims the cache lines of [first, first + bytes) for this core's writes by storing a byte
-// to each: a pass's buffers are written again draw after draw, and a line another core read
-// or wrote since must be taken from it first. The records' own stores, spread through the
-// work of preparing them, wait for a few such lines at a time; stores one after another,
-// as here, wait for many at once (bunny Gouraud, two threads: see the commit that made
-// it). Whatever the bytes held is lost: for buffers about to be written over.
-inline void claim_lines(void* first, std::size_t bytes) {
-  auto* const line = static_cast<volatile unsigned char*>(first);
-  for (std::size_t offset = 0; offset < bytes; offset += 64) line[offset] = 0;
-  if (bytes > 0) line[bytes - 1] = 0;  // the last line, where `first` is not on a line's start
-}
 
 }  // namespace softgl::pipeline

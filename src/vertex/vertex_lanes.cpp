@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "core/cache_lines.hpp"
 #include "shade/lighting_lanes-inl.hpp"
 #include "vertex/vertex_lanes.hpp"
 
@@ -349,6 +350,13 @@ void ProcessVerticesLanes(const DrawState& state, const VertexTransforms& transf
   InterleavedBuffers buffers;
   std::size_t first = begin;
   for (; end - first >= kVertexBatch * lanes_total; first += kVertexBatch * lanes_total) {
+    // The batch's lines asked for before its work, written after it (bunny Gouraud, two
+    // threads: the vertex pass 170 -> 122 us; asked a batch earlier than that, the same).
+    if (screen.ask_for_writing) {
+      const std::size_t at = first - screen.first, count = kVertexBatch * lanes_total;
+      ask_lines_for_writing(screen.window + at, count * sizeof(WindowVertex));
+      ask_lines_for_writing(screen.codes + at, count * sizeof(clip::VertexCodes));
+    }
     process_vertex_vectors<kVertexBatch>(state, transforms, lighting, stream, first, end, out,
                                          screen, second, buffers);
   }

@@ -55,11 +55,15 @@ struct ScreenMapping {
 // Where: codes[i - first] for vertex i and, where that code is windowed, window[i - first],
 // which points at the processed vertex's varyings (`first`: the vertex at the arrays' start,
 // for a draw that makes a few vertices at a time into arrays of its own).
+// With `ask_for_writing` the SIMD loop asks for the lines of each batch's codes and window
+// vertices as the batch starts (ask_lines_for_writing): where the draw's later passes run on
+// other threads, another core read many of them in the last draw.
 struct ScreenOutputs {
   const ScreenMapping* mapping = nullptr;
   clip::VertexCodes* codes = nullptr;
   WindowVertex* window = nullptr;
   std::size_t first = 0;
+  bool ask_for_writing = false;
 };
 
 // The outcodes and window vertex of one processed vertex (what the SIMD loop computes in
