@@ -1,10 +1,11 @@
-// Binning and tiles. Pass 1 (parallel over fixed chunks of primitives): each primitive's
-// conservative window-space bounding box, widened for wide lines and large points, gives the
-// tiles it may touch; it is appended to that tile's list for its chunk. Pass 2 (parallel over
-// tiles): a tile walks the chunks in order and draws each listed primitive through the usual
-// stages with its writes limited to the tile (DrawContext::tile_rect). The chunks are a fixed
-// size, not a share per thread, so the bins — and so the picture and the counts — do not
-// depend on the thread count.
+// Binning and tiles. Pass 1 (parallel over chunks of consecutive primitives): each
+// primitive's conservative window-space bounding box, widened for wide lines and large
+// points, gives the tiles it may touch; it is appended to that tile's list for its chunk.
+// Pass 2 (parallel over tiles): a tile walks the chunks in order and draws each listed
+// primitive through the usual stages with its writes limited to the tile
+// (DrawContext::tile_rect). A tile so draws its primitives in draw order however the
+// chunks fall (lay_out_chunks), and the picture and the counts do not depend on the thread
+// count.
 #include "pipeline/tiled_draw.hpp"
 
 #include "pipeline/tiny_triangles.hpp"
@@ -177,7 +178,8 @@ class ThreadScratch {
 // threads' tiles.
 constexpr double kReverseMargin = 1.25;
 
-void order_tiles(const TileBins& bins, std::span<const float> times, int threads, WorkLists& out) {
+void order_tiles(const TileBins& bins, std::span<const float> times, const WorkLists& chunk_lists,
+                 int threads, WorkLists& out) {
   const std::size_t tiles = bins.tiles(), chunks = bins.chunks();
   const auto n = static_cast<std::size_t>(threads);
   thread_local std::vector<double> kept_costs;
@@ -212,12 +214,11 @@ void order_tiles(const TileBins& bins, std::span<const float> times, int threads
   }
   for (; run <= n; ++run) out.starts[run] = static_cast<std::uint32_t>(tiles);
   if (n < 2) return;
-  // Each chunk's thread: its run in pass 1's parallel_for_range.
+  // Each chunk's thread: its list in pass 1 (lay_out_chunks).
   chunk_thread.resize(chunks);
-  const std::size_t runs = range_runs(chunks, threads);
-  for (std::size_t t = 0, chunk = 0; t < runs; ++t) {
-    for (; chunk < range_run_start(chunks, runs, t + 1); ++chunk) {
-      chunk_thread[chunk] = static_cast<std::uint8_t>(t);
+  for (std::size_t list = 0; list < chunk_lists.lists(); ++list) {
+    for (std::uint32_t k = chunk_lists.starts[list]; k < chunk_lists.starts[list + 1]; ++k) {
+      chunk_thread[chunk_lists.items[k]] = static_cast<std::uint8_t>(std::min(list, n - 1));
     }
   }
   // The entries band b would draw on the thread that made them: in order (thread b) and in
@@ -277,6 +278,57 @@ constexpr std::size_t kSeparateTrianglesAtATime = 1024;
 // still left every larger triangle to prepare_triangle: the 1M sphere 9% slower without it).
 constexpr std::size_t kSkipLanesAfterScalarBatch = 8 * kTinyBatch;
 
+// Pass 1's chunks: runs of kChunkPrimitives primitives ("units"); on more than one thread the
+// units go to the threads in runs of consecutive units of about equal time in the last draw
+// (`unit_times`, when it had as many; else of as many units), so that a thread keeps the same
+// part of a mesh draw after draw and seldom takes another's chunks, and the last kFineUnits
+// units of each run are cut into chunks of kFineChunkPrimitives: a thread that has drawn its
+// own run takes chunks from the back of another's, and a bunny's unit takes ~100 us on two
+// threads, which the threads ended that far apart. (Where the chunks fall changes no picture
+// or count: pass 2 walks every chunk's entries in primitive order, and a primitive makes the
+// same pixels and counts through the lanes as one at a time.)
+constexpr std::size_t kFineUnits = 2, kFineChunkPrimitives = kChunkPrimitives / 4;
+
+void lay_out_chunks(std::size_t primitives, int threads, std::span<const float> unit_times,
+                    std::vector<std::size_t>& starts, WorkLists& lists) {
+  const std::size_t units = (primitives + kChunkPrimitives - 1) / kChunkPrimitives;
+  const std::size_t runs = std::max<std::size_t>(range_runs(units, threads), 1);
+  // run_starts[k]: run k's first unit; runs of about equal time, each ending at the unit
+  // boundary nearest its share.
+  thread_local std::vector<std::size_t> kept_run_starts;
+  std::vector<std::size_t>& run_starts = kept_run_starts;
+  run_starts.assign(1, 0);
+  const bool timed = unit_times.size() == units;
+  const auto cost = [&](std::size_t unit) { return timed ? double{unit_times[unit]} : 1.0; };
+  double total = 0.0;
+  for (std::size_t unit = 0; unit < units; ++unit) total += cost(unit);
+  double sum = 0.0;
+  for (std::size_t unit = 0; unit < units; ++unit) {
+    while (run_starts.size() < runs &&
+           sum + 0.5 * cost(unit) >=
+               total * static_cast<double>(run_starts.size()) / static_cast<double>(runs)) {
+      run_starts.push_back(unit);
+    }
+    sum += cost(unit);
+  }
+  while (run_starts.size() <= runs) run_starts.push_back(units);
+  starts.assign(1, 0);
+  lists.items.clear();
+  lists.starts.assign(1, 0);
+  for (std::size_t run = 0; run < runs; ++run) {
+    const std::size_t first = run_starts[run], last = run_starts[run + 1];
+    const std::size_t fine_from = runs > 1 ? last - std::min(last - first, kFineUnits) : last;
+    const std::size_t end = std::min(primitives, last * kChunkPrimitives);
+    for (std::size_t at = first * kChunkPrimitives; at < end;) {
+      const bool fine = at >= fine_from * kChunkPrimitives;
+      at = std::min(end, at + (fine ? kFineChunkPrimitives : kChunkPrimitives));
+      lists.items.push_back(static_cast<std::uint32_t>(starts.size() - 1));
+      starts.push_back(at);
+    }
+    lists.starts.push_back(static_cast<std::uint32_t>(lists.items.size()));
+  }
+}
+
 // draw_primitives_tiled (`source`, `vertex_limit`), or with `separate`
 // draw_separate_triangles_tiled: false when a separate triangle needs clipping, before
 // anything is drawn.
@@ -286,7 +338,20 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   const TileGrid grid = TileGrid::over(ctx.clip_rect);
   const std::size_t tiles = grid.count();
   const std::size_t primitive_count = separate != nullptr ? separate->count : source->count();
-  const std::size_t chunks = (primitive_count + kChunkPrimitives - 1) / kChunkPrimitives;
+  // Pass 1's chunks (chunk c: primitives chunk_starts[c] .. chunk_starts[c + 1] - 1) in a
+  // list a thread, laid out from the time each run of kChunkPrimitives took in the last draw
+  // of as many (lay_out_chunks; kept by the calling thread, each chunk writes its own time).
+  thread_local std::vector<std::size_t> kept_chunk_starts;
+  thread_local std::vector<float> kept_unit_times, kept_chunk_times;
+  thread_local WorkLists kept_chunk_lists;
+  std::vector<std::size_t>& chunk_starts = kept_chunk_starts;
+  std::vector<float>& unit_times = kept_unit_times;
+  std::vector<float>& chunk_times = kept_chunk_times;
+  WorkLists& chunk_lists = kept_chunk_lists;
+  const bool time_passes = pass_threads(threads) > 1;
+  lay_out_chunks(primitive_count, pass_threads(threads), unit_times, chunk_starts, chunk_lists);
+  const std::size_t chunks = chunk_starts.size() - 1;
+  chunk_times.assign(chunks, 0.0f);
 
   // Pass 1: the bins (TileBins) list each chunk's primitives that may touch each tile;
   // owner[primitive] is the first of its tiles, the one that counts it. A triangle the span
@@ -335,267 +400,271 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   if (tiny_lanes && last_compact.size() < chunks) last_compact.resize(chunks, 0);
   // Two threads or more: a chunk's lines may have been read by another core.
   const bool claim = pass_threads(threads) > 1;
-  parallel_for_range(chunks, 1, threads, [&](std::size_t first, std::size_t last) {
-    for (std::size_t chunk = first; chunk < last; ++chunk) {
-      const std::size_t begin = chunk * kChunkPrimitives;
-      const std::size_t end = std::min(primitive_count, begin + kChunkPrimitives);
-      DrawContext counting(ctx.state, ctx.target, chunk_stats[chunk]);
-      static_cast<DrawConstants&>(counting) = ctx;
-      std::vector<PreparedTriangle>* chunk_records = prepare ? &records[chunk] : nullptr;
-      std::vector<CompactTriangle>* chunk_compact = tiny_lanes ? &compact[chunk] : nullptr;
-      std::vector<PreparedFragment>* chunk_fragments = prepare ? &fragments[chunk] : nullptr;
-      std::vector<PhongFragmentValues>* chunk_phong =
-          phong_fragments ? &phong_values[chunk] : nullptr;
-      // What this chunk writes, emptied (their capacity kept), their lines claimed first
-      // where the last draw's pass 2 may have read them on another core (claim_lines).
-      bins.clear_chunk(chunk, claim);
-      if (chunk_fragments != nullptr) {
-        if (claim)
-          claim_lines(chunk_fragments->data(), chunk_fragments->size() * sizeof(PreparedFragment));
-        chunk_fragments->clear();
+  parallel_for_lists(chunk_lists, threads, [&](std::size_t chunk) {
+    const TileTimer chunk_timer(time_passes ? &chunk_times[chunk] : nullptr);
+    const std::size_t begin = chunk_starts[chunk], end = chunk_starts[chunk + 1];
+    DrawContext counting(ctx.state, ctx.target, chunk_stats[chunk]);
+    static_cast<DrawConstants&>(counting) = ctx;
+    std::vector<PreparedTriangle>* chunk_records = prepare ? &records[chunk] : nullptr;
+    std::vector<CompactTriangle>* chunk_compact = tiny_lanes ? &compact[chunk] : nullptr;
+    std::vector<PreparedFragment>* chunk_fragments = prepare ? &fragments[chunk] : nullptr;
+    std::vector<PhongFragmentValues>* chunk_phong =
+        phong_fragments ? &phong_values[chunk] : nullptr;
+    // What this chunk writes, emptied (their capacity kept), their lines claimed first
+    // where the last draw's pass 2 may have read them on another core (claim_lines).
+    bins.clear_chunk(chunk, claim);
+    if (chunk_fragments != nullptr) {
+      if (claim)
+        claim_lines(chunk_fragments->data(), chunk_fragments->size() * sizeof(PreparedFragment));
+      chunk_fragments->clear();
+    }
+    if (chunk_phong != nullptr) {
+      if (claim)
+        claim_lines(chunk_phong->data(), chunk_phong->size() * sizeof(PhongFragmentValues));
+      chunk_phong->clear();
+    }
+    std::uint32_t prepared = 0, compacted = 0;  // records and compact records made
+    if (claim && chunk_records != nullptr) {    // as many records as the last draw's
+      const std::size_t expected =
+          std::min<std::size_t>(last_records[chunk], chunk_records->size());
+      claim_lines(chunk_records->data(), expected * sizeof(PreparedTriangle));
+    }
+    // The compact records before `asked_for` have had their lines asked for writing
+    // (settle_in_lanes).
+    std::size_t asked_for = 0;
+    // The chunk's record counts, for the next draw's claims.
+    struct KeepCount {
+      std::vector<std::uint32_t>* counts;
+      std::size_t chunk;
+      const std::uint32_t& made;
+      ~KeepCount() {
+        if (counts != nullptr) (*counts)[chunk] = made;
       }
-      if (chunk_phong != nullptr) {
-        if (claim)
-          claim_lines(chunk_phong->data(), chunk_phong->size() * sizeof(PhongFragmentValues));
-        chunk_phong->clear();
+    } const keep_count{prepare ? &last_records : nullptr, chunk, prepared},
+        keep_compact_count{tiny_lanes ? &last_compact : nullptr, chunk, compacted};
+    TinyFragments tiny;
+    TinyBatch lanes;
+    TinyCorners corners;
+    std::uint32_t lanes_first_record = 0;  // the batch's first compact record
+    // Room for `more` records after the prepared ones. The chunk's records grow to what its
+    // draws prepare and are kept, overwritten, by later draws: room for every primitive of
+    // the chunk was 224 bytes a primitive (195 MB for the dragon, which prepares 16k
+    // records a frame), first touched in the first frame.
+    const auto make_room = [&](std::size_t more) {
+      const std::size_t needed = prepared + more;
+      if (chunk_records->size() < needed) {
+        chunk_records->resize(std::max(needed, 2 * chunk_records->size()));
       }
-      std::uint32_t prepared = 0, compacted = 0;  // records and compact records made
-      if (claim && chunk_records != nullptr) {    // as many records as the last draw's
-        const std::size_t expected =
-            std::min<std::size_t>(last_records[chunk], chunk_records->size());
-        claim_lines(chunk_records->data(), expected * sizeof(PreparedTriangle));
+    };
+    // The primitives of `batch_corners` through the lanes, with their counts, their records
+    // into the chunk's compact records (grown as make_room grows the others).
+    const auto settle_in_lanes = [&](const std::span<const VertexCodes> of,
+                                     const TinyCorners& batch_corners, std::size_t n) {
+      if (chunk_compact->size() < compacted + n) {
+        chunk_compact->resize(std::max(compacted + n, 2 * chunk_compact->size()));
       }
-      // The compact records before `asked_for` have had their lines asked for writing
-      // (settle_in_lanes).
-      std::size_t asked_for = 0;
-      // The chunk's record counts, for the next draw's claims.
-      struct KeepCount {
-        std::vector<std::uint32_t>* counts;
-        std::size_t chunk;
-        const std::uint32_t& made;
-        ~KeepCount() {
-          if (counts != nullptr) (*counts)[chunk] = made;
+      if (claim) {  // the lines of the records kCompactAskedAhead ahead, as far as the last
+                    // draw's (the others no other core has read)
+        const std::size_t ahead =
+            std::min({compacted + kCompactAskedAhead, std::size_t{last_compact[chunk]},
+                      chunk_compact->size()});
+        if (asked_for < ahead) {
+          ask_lines_for_writing(chunk_compact->data() + asked_for,
+                                (ahead - asked_for) * sizeof(CompactTriangle));
+          asked_for = ahead;
         }
-      } const keep_count{prepare ? &last_records : nullptr, chunk, prepared},
-          keep_compact_count{tiny_lanes ? &last_compact : nullptr, chunk, compacted};
-      TinyFragments tiny;
-      TinyBatch lanes;
-      TinyCorners corners;
-      std::uint32_t lanes_first_record = 0;  // the batch's first compact record
-      // Room for `more` records after the prepared ones. The chunk's records grow to what its
-      // draws prepare and are kept, overwritten, by later draws: room for every primitive of
-      // the chunk was 224 bytes a primitive (195 MB for the dragon, which prepares 16k
-      // records a frame), first touched in the first frame.
-      const auto make_room = [&](std::size_t more) {
-        const std::size_t needed = prepared + more;
-        if (chunk_records->size() < needed) {
-          chunk_records->resize(std::max(needed, 2 * chunk_records->size()));
+      }
+      prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes,
+                             chunk_compact->data() + compacted);
+      lanes_first_record = compacted;
+      compacted += lanes.records;
+      DrawStats& counts = *counting.primitive_stats;
+      counts.primitives_trivially_accepted += lanes.accepted;
+      counts.triangles_culled += lanes.culled;
+      counts.triangles_rasterized += lanes.rasterized;
+      counts.primitives_trivially_rejected += lanes.rejected;
+    };
+    // A prepared fragment, to the tile of its pixel.
+    const auto bin_fragment = [&](const PreparedFragment& f) {
+      const auto entry = static_cast<std::uint32_t>(chunk_fragments->size());
+      chunk_fragments->push_back(f);
+      bins.add(chunk, tiles_of_bounds(grid, {f.x, f.y, f.x + 1, f.y + 1}), kFragmentBit | entry);
+    };
+    // Bins the record or fragments of primitive j of the lanes' batch; false: it is the
+    // scalar path's.
+    const auto bin_settled = [&](std::size_t j) {
+      if (lanes.outcome[j] == TinyOutcome::Prepared) {
+        const std::uint32_t record = lanes_first_record + lanes.record_slot[j];
+        bins.add(chunk, tiles_of_bounds(grid, (*chunk_compact)[record].bounds()),
+                 kCompactBits | record);
+      } else if (lanes.outcome[j] == TinyOutcome::Fragments) {
+        for (unsigned left = lanes.covered[j]; left != 0; left &= left - 1) {
+          bin_fragment(lanes.fragment[std::countr_zero(left)][j]);
         }
-      };
-      // The primitives of `batch_corners` through the lanes, with their counts, their records
-      // into the chunk's compact records (grown as make_room grows the others).
-      const auto settle_in_lanes = [&](const std::span<const VertexCodes> of,
-                                       const TinyCorners& batch_corners, std::size_t n) {
-        if (chunk_compact->size() < compacted + n) {
-          chunk_compact->resize(std::max(compacted + n, 2 * chunk_compact->size()));
-        }
-        if (claim) {  // the lines of the records kCompactAskedAhead ahead, as far as the last
-                      // draw's (the others no other core has read)
-          const std::size_t ahead =
-              std::min({compacted + kCompactAskedAhead, std::size_t{last_compact[chunk]},
-                        chunk_compact->size()});
-          if (asked_for < ahead) {
-            ask_lines_for_writing(chunk_compact->data() + asked_for,
-                                  (ahead - asked_for) * sizeof(CompactTriangle));
-            asked_for = ahead;
-          }
-        }
-        prepare_tiny_triangles(counting, of.data(), batch_corners, n, lanes,
-                               chunk_compact->data() + compacted);
-        lanes_first_record = compacted;
-        compacted += lanes.records;
-        DrawStats& counts = *counting.primitive_stats;
-        counts.primitives_trivially_accepted += lanes.accepted;
-        counts.triangles_culled += lanes.culled;
-        counts.triangles_rasterized += lanes.rasterized;
-        counts.primitives_trivially_rejected += lanes.rejected;
-      };
-      // A prepared fragment, to the tile of its pixel.
-      const auto bin_fragment = [&](const PreparedFragment& f) {
-        const auto entry = static_cast<std::uint32_t>(chunk_fragments->size());
-        chunk_fragments->push_back(f);
-        bins.add(chunk, tiles_of_bounds(grid, {f.x, f.y, f.x + 1, f.y + 1}), kFragmentBit | entry);
-      };
-      // Bins the record or fragments of primitive j of the lanes' batch; false: it is the
-      // scalar path's.
-      const auto bin_settled = [&](std::size_t j) {
-        if (lanes.outcome[j] == TinyOutcome::Prepared) {
-          const std::uint32_t record = lanes_first_record + lanes.record_slot[j];
-          bins.add(chunk, tiles_of_bounds(grid, (*chunk_compact)[record].bounds()),
-                   kCompactBits | record);
-        } else if (lanes.outcome[j] == TinyOutcome::Fragments) {
-          for (unsigned left = lanes.covered[j]; left != 0; left &= left - 1) {
-            bin_fragment(lanes.fragment[std::countr_zero(left)][j]);
-          }
-          // A Phong draw's fragments all come from the lanes: their values in the same order.
-          if (chunk_phong != nullptr) keep_phong_values(lanes, j, *chunk_phong);
-        }
-        return lanes.outcome[j] != TinyOutcome::Scalar;
-      };
-      // body(j) for the primitives j of the batch of n that are left to bin or draw, in order:
-      // every one, or, where the lanes settled the batch (`settled`), those they did not finish.
-      // A culled triangle or one covering no centre (three in four of tiny_1m's) costs no
-      // branch on its outcome, which no predictor foresees. Stops where body returns false.
-      const auto for_each_left = [&](bool settled, std::size_t n, const auto& body) {
-        if (!settled) {
-          for (std::size_t j = 0; j < n; ++j) {
-            if (!body(j)) return;
-          }
-          return;
-        }
-        std::uint32_t left = 0;
+        // A Phong draw's fragments all come from the lanes: their values in the same order.
+        if (chunk_phong != nullptr) keep_phong_values(lanes, j, *chunk_phong);
+      }
+      return lanes.outcome[j] != TinyOutcome::Scalar;
+    };
+    // body(j) for the primitives j of the batch of n that are left to bin or draw, in order:
+    // every one, or, where the lanes settled the batch (`settled`), those they did not finish.
+    // A culled triangle or one covering no centre (three in four of tiny_1m's) costs no
+    // branch on its outcome, which no predictor foresees. Stops where body returns false.
+    const auto for_each_left = [&](bool settled, std::size_t n, const auto& body) {
+      if (!settled) {
         for (std::size_t j = 0; j < n; ++j) {
-          left |= std::uint32_t{lanes.outcome[j] != TinyOutcome::Finished} << j;
+          if (!body(j)) return;
         }
-        for (; left != 0; left &= left - 1) {
-          if (!body(static_cast<std::size_t>(std::countr_zero(left)))) return;
-        }
-      };
-      // Bins what prepare_triangle made of a triangle; false: it needs the general path.
-      const auto bin_prepared = [&](Preparation p, const PreparedTriangle& record) {
-        if (p == Preparation::Prepared) {
-          bins.add(chunk, tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
-        } else if (p == Preparation::Fragments) {  // in order
-          for (int k = 0; k < tiny.count; ++k) bin_fragment(tiny.fragment[k]);
-        }
-        return p != Preparation::General;
-      };
-      if (separate != nullptr) {
-        // The vertices kSeparateTrianglesAtATime triangles at a time, into the thread's own
-        // arrays; each triangle names its corners there.
-        thread_local std::vector<VertexCodes> batch_codes;
-        thread_local std::vector<WindowVertex> batch_window;
-        batch_codes.resize(3 * kSeparateTrianglesAtATime);
-        batch_window.resize(3 * kSeparateTrianglesAtATime);
-        for (std::size_t b0 = begin; b0 < end && !needs_clipping.load();) {
-          const std::size_t b1 = std::min(end, b0 + kSeparateTrianglesAtATime);
-          separate->make(3 * b0, 3 * b1, batch_codes.data(), batch_window.data());
-          const std::size_t made = 3 * (b1 - b0);
-          counting.window_vertices = std::span<const WindowVertex>(batch_window.data(), made);
-          const std::span<const VertexCodes> batch(batch_codes.data(), made);
-          for (std::size_t i = b0; i < b1 && !needs_clipping.load(); i += kTinyBatch) {
-            // kTinyBatch triangles in lanes where the draw allows (tiny_triangles.hpp), the
-            // rest of them one at a time.
-            const std::size_t n = std::min(kTinyBatch, b1 - i);
-            const auto first = static_cast<std::uint32_t>(3 * (i - b0));
-            const auto triangle_at = [&](std::size_t j) {
-              const auto v = static_cast<std::uint32_t>(first + 3 * j);
-              return assembly::Primitive{{v, v + 1, v + 2}, v + 2, 3, 0b111};
-            };
-            if (tiny_lanes) {
-              for (std::size_t j = 0; j < n; ++j) corners.set(j, triangle_at(j));
-              settle_in_lanes(batch, corners, n);
-            }
-            for_each_left(tiny_lanes, n, [&](std::size_t j) {
-              if (tiny_lanes && bin_settled(j)) return true;
-              const assembly::Primitive triangle = triangle_at(j);
-              make_room(1);
-              PreparedTriangle& record = (*chunk_records)[prepared];
-              const Preparation p = prepare_triangle(counting, {}, batch, triangle, record, &tiny);
-              if (bin_prepared(p, record)) return true;
-              needs_clipping.store(true);
-              return false;
-            });
-          }
-          b0 = b1;
-        }
-        continue;
+        return;
       }
-      // The primitives assembled kTinyBatch at a time, this batch's and the next one's (for
-      // the prefetch below), each batch's vertex ids checked before anything reads through
-      // them: an id beyond the vertices stops the draw before pass 2 (draw() throws).
-      // An indexed GL_TRIANGLES draw's batches go from the indices straight into the lanes'
-      // corners (triangle i: elements 3i, 3i + 1, 3i + 2, provoked by the last, as
-      // assemble_primitive_range makes it), its Primitive made only for the scalar path
-      // (assemble_primitive_range alone was 2% of the bunny's one-thread frame and 4% of the
-      // 1M sphere's, perf).
-      const bool direct_corners =
-          source->type == PrimitiveType::Triangles && !source->indices.empty();
-      assembly::Primitive batches[2][kTinyBatch];
-      TinyCorners corner_batches[2];
-      const auto assemble_batch = [&](std::size_t i0, std::size_t b) {
-        const std::size_t last = std::min(end, i0 + kTinyBatch);
-        std::uint32_t largest = 0;
-        if (direct_corners) {
-          TinyCorners& out = corner_batches[b];
-          const std::uint32_t* element = source->indices.data() + 3 * i0;
-          for (std::size_t j = 0; j < last - i0; ++j, element += 3) {
-            for (int k = 0; k < 3; ++k) out.corner[k][j] = element[k];
-            out.provoking[j] = element[2];
-            largest = std::max({largest, element[0], element[1], element[2]});
+      std::uint32_t left = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        left |= std::uint32_t{lanes.outcome[j] != TinyOutcome::Finished} << j;
+      }
+      for (; left != 0; left &= left - 1) {
+        if (!body(static_cast<std::size_t>(std::countr_zero(left)))) return;
+      }
+    };
+    // Bins what prepare_triangle made of a triangle; false: it needs the general path.
+    const auto bin_prepared = [&](Preparation p, const PreparedTriangle& record) {
+      if (p == Preparation::Prepared) {
+        bins.add(chunk, tiles_of_bounds(grid, record.bounds), kRecordBit | prepared++);
+      } else if (p == Preparation::Fragments) {  // in order
+        for (int k = 0; k < tiny.count; ++k) bin_fragment(tiny.fragment[k]);
+      }
+      return p != Preparation::General;
+    };
+    if (separate != nullptr) {
+      // The vertices kSeparateTrianglesAtATime triangles at a time, into the thread's own
+      // arrays; each triangle names its corners there.
+      thread_local std::vector<VertexCodes> batch_codes;
+      thread_local std::vector<WindowVertex> batch_window;
+      batch_codes.resize(3 * kSeparateTrianglesAtATime);
+      batch_window.resize(3 * kSeparateTrianglesAtATime);
+      for (std::size_t b0 = begin; b0 < end && !needs_clipping.load();) {
+        const std::size_t b1 = std::min(end, b0 + kSeparateTrianglesAtATime);
+        separate->make(3 * b0, 3 * b1, batch_codes.data(), batch_window.data());
+        const std::size_t made = 3 * (b1 - b0);
+        counting.window_vertices = std::span<const WindowVertex>(batch_window.data(), made);
+        const std::span<const VertexCodes> batch(batch_codes.data(), made);
+        for (std::size_t i = b0; i < b1 && !needs_clipping.load(); i += kTinyBatch) {
+          // kTinyBatch triangles in lanes where the draw allows (tiny_triangles.hpp), the
+          // rest of them one at a time.
+          const std::size_t n = std::min(kTinyBatch, b1 - i);
+          const auto first = static_cast<std::uint32_t>(3 * (i - b0));
+          const auto triangle_at = [&](std::size_t j) {
+            const auto v = static_cast<std::uint32_t>(first + 3 * j);
+            return assembly::Primitive{{v, v + 1, v + 2}, v + 2, 3, 0b111};
+          };
+          if (tiny_lanes) {
+            for (std::size_t j = 0; j < n; ++j) corners.set(j, triangle_at(j));
+            settle_in_lanes(batch, corners, n);
           }
-        } else {
-          largest = source->assemble(i0, last, batches[b]);
-        }
-        if (largest < vertex_limit) return true;
-        bad_index.store(true);
-        return false;
-      };
-      const auto primitive_at = [&](std::size_t b, std::size_t j) -> assembly::Primitive {
-        if (!direct_corners) return batches[b][j];
-        const TinyCorners& c = corner_batches[b];
-        return {{c.corner[0][j], c.corner[1][j], c.corner[2][j]}, c.provoking[j], 3, 0b111};
-      };
-      if (!assemble_batch(begin, 0)) continue;
-      std::size_t lanes_resume = begin;  // kSkipLanesAfterScalarBatch
-      for (std::size_t i0 = begin, b = 0; i0 < end; i0 += kTinyBatch, b ^= 1) {
-        const std::size_t n = std::min(kTinyBatch, end - i0);
-        const std::size_t next_n = std::min(kTinyBatch, end - (i0 + n));
-        if (next_n > 0 && !assemble_batch(i0 + n, b ^ 1)) break;
-        const bool in_lanes = tiny_lanes && i0 >= lanes_resume;
-        if (in_lanes) {
-          if (!direct_corners) {
-            for (std::size_t j = 0; j < n; ++j) corner_batches[b].set(j, batches[b][j]);
-          }
-          // The next batch's window vertices, fetched while this one is settled: in a mesh's
-          // order they miss the cache, and the lanes' gathers wait for them (prefetching
-          // their codes too measured no better).
-          for (std::size_t j = 0; j < next_n; ++j) {
-            for (const std::uint32_t v : primitive_at(b ^ 1, j).v) {
-              __builtin_prefetch(&ctx.window_vertices[v]);
-            }
-          }
-          settle_in_lanes(codes, corner_batches[b], n);
-          std::size_t scalar = 0;
-          for (std::size_t j = 0; j < n; ++j) scalar += lanes.outcome[j] == TinyOutcome::Scalar;
-          if (2 * scalar > n) lanes_resume = i0 + kSkipLanesAfterScalarBatch;
-        }
-        for_each_left(in_lanes, n, [&](std::size_t j) {
-          if (in_lanes && bin_settled(j)) return true;
-          const std::size_t i = i0 + j;
-          const assembly::Primitive primitive = primitive_at(b, j);
-          if (chunk_records != nullptr && primitive.count == 3) {
+          for_each_left(tiny_lanes, n, [&](std::size_t j) {
+            if (tiny_lanes && bin_settled(j)) return true;
+            const assembly::Primitive triangle = triangle_at(j);
             make_room(1);
             PreparedTriangle& record = (*chunk_records)[prepared];
-            const Preparation p =
-                prepare_triangle(counting, vertices, codes, primitive, record, &tiny);
-            if (p == Preparation::Finished) return true;
+            const Preparation p = prepare_triangle(counting, {}, batch, triangle, record, &tiny);
             if (bin_prepared(p, record)) return true;
-          }
-          const TileRange r = tiles_of(ctx, grid, codes, primitive);
-          if (r.skipped) return true;
-          if (r.rejected) {
-            ++chunk_stats[chunk].primitives_trivially_rejected;  // as the serial loop counts it
-            return true;
-          }
-          owner[i] = static_cast<std::uint32_t>(r.ty0 * grid.columns + r.tx0);
-          bins.add(chunk, r, static_cast<std::uint32_t>(i));
-          return true;
-        });
+            needs_clipping.store(true);
+            return false;
+          });
+        }
+        b0 = b1;
       }
+      return;
+    }
+    // The primitives assembled kTinyBatch at a time, this batch's and the next one's (for
+    // the prefetch below), each batch's vertex ids checked before anything reads through
+    // them: an id beyond the vertices stops the draw before pass 2 (draw() throws).
+    // An indexed GL_TRIANGLES draw's batches go from the indices straight into the lanes'
+    // corners (triangle i: elements 3i, 3i + 1, 3i + 2, provoked by the last, as
+    // assemble_primitive_range makes it), its Primitive made only for the scalar path
+    // (assemble_primitive_range alone was 2% of the bunny's one-thread frame and 4% of the
+    // 1M sphere's, perf).
+    const bool direct_corners =
+        source->type == PrimitiveType::Triangles && !source->indices.empty();
+    assembly::Primitive batches[2][kTinyBatch];
+    TinyCorners corner_batches[2];
+    const auto assemble_batch = [&](std::size_t i0, std::size_t b) {
+      const std::size_t last = std::min(end, i0 + kTinyBatch);
+      std::uint32_t largest = 0;
+      if (direct_corners) {
+        TinyCorners& out = corner_batches[b];
+        const std::uint32_t* element = source->indices.data() + 3 * i0;
+        for (std::size_t j = 0; j < last - i0; ++j, element += 3) {
+          for (int k = 0; k < 3; ++k) out.corner[k][j] = element[k];
+          out.provoking[j] = element[2];
+          largest = std::max({largest, element[0], element[1], element[2]});
+        }
+      } else {
+        largest = source->assemble(i0, last, batches[b]);
+      }
+      if (largest < vertex_limit) return true;
+      bad_index.store(true);
+      return false;
+    };
+    const auto primitive_at = [&](std::size_t b, std::size_t j) -> assembly::Primitive {
+      if (!direct_corners) return batches[b][j];
+      const TinyCorners& c = corner_batches[b];
+      return {{c.corner[0][j], c.corner[1][j], c.corner[2][j]}, c.provoking[j], 3, 0b111};
+    };
+    if (!assemble_batch(begin, 0)) return;
+    std::size_t lanes_resume = begin;  // kSkipLanesAfterScalarBatch
+    for (std::size_t i0 = begin, b = 0; i0 < end; i0 += kTinyBatch, b ^= 1) {
+      const std::size_t n = std::min(kTinyBatch, end - i0);
+      const std::size_t next_n = std::min(kTinyBatch, end - (i0 + n));
+      if (next_n > 0 && !assemble_batch(i0 + n, b ^ 1)) break;
+      const bool in_lanes = tiny_lanes && i0 >= lanes_resume;
+      if (in_lanes) {
+        if (!direct_corners) {
+          for (std::size_t j = 0; j < n; ++j) corner_batches[b].set(j, batches[b][j]);
+        }
+        // The next batch's window vertices, fetched while this one is settled: in a mesh's
+        // order they miss the cache, and the lanes' gathers wait for them (prefetching
+        // their codes too measured no better).
+        for (std::size_t j = 0; j < next_n; ++j) {
+          for (const std::uint32_t v : primitive_at(b ^ 1, j).v) {
+            __builtin_prefetch(&ctx.window_vertices[v]);
+          }
+        }
+        settle_in_lanes(codes, corner_batches[b], n);
+        std::size_t scalar = 0;
+        for (std::size_t j = 0; j < n; ++j) scalar += lanes.outcome[j] == TinyOutcome::Scalar;
+        if (2 * scalar > n) lanes_resume = i0 + kSkipLanesAfterScalarBatch;
+      }
+      for_each_left(in_lanes, n, [&](std::size_t j) {
+        if (in_lanes && bin_settled(j)) return true;
+        const std::size_t i = i0 + j;
+        const assembly::Primitive primitive = primitive_at(b, j);
+        if (chunk_records != nullptr && primitive.count == 3) {
+          make_room(1);
+          PreparedTriangle& record = (*chunk_records)[prepared];
+          const Preparation p =
+              prepare_triangle(counting, vertices, codes, primitive, record, &tiny);
+          if (p == Preparation::Finished) return true;
+          if (bin_prepared(p, record)) return true;
+        }
+        const TileRange r = tiles_of(ctx, grid, codes, primitive);
+        if (r.skipped) return true;
+        if (r.rejected) {
+          ++chunk_stats[chunk].primitives_trivially_rejected;  // as the serial loop counts it
+          return true;
+        }
+        owner[i] = static_cast<std::uint32_t>(r.ty0 * grid.columns + r.tx0);
+        bins.add(chunk, r, static_cast<std::uint32_t>(i));
+        return true;
+      });
     }
   });
 
+  if (time_passes) {  // each run of kChunkPrimitives' time, for the next draw's layout
+    unit_times.assign((primitive_count + kChunkPrimitives - 1) / kChunkPrimitives, 0.0f);
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+      unit_times[chunk_starts[chunk] / kChunkPrimitives] += chunk_times[chunk];
+    }
+  }
   if (needs_clipping.load()) return false;  // nothing drawn, nothing counted
   if (bad_index.load()) {                   // nothing drawn: the error names the first bad index
     assembly::check_indices(source->indices, 0, source->indices.size(), vertex_limit);
@@ -635,11 +704,10 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   // tiles' threads write their own tiles'), on two threads or more.
   thread_local std::vector<float> kept_tile_times;
   std::vector<float>& tile_times = kept_tile_times;
-  order_tiles(bins, tile_times, pass_threads(threads), tile_lists);
+  order_tiles(bins, tile_times, chunk_lists, pass_threads(threads), tile_lists);
   tile_times.resize(tiles);
-  const bool time_tiles = pass_threads(threads) > 1;
   parallel_for_lists(tile_lists, threads, [&](std::size_t tile) {
-    const TileTimer timer(time_tiles ? &tile_times[tile] : nullptr);
+    const TileTimer timer(time_passes ? &tile_times[tile] : nullptr);
     DrawStats not_counted;
     DrawContext t(ctx.state, ctx.target, tile_stats[tile]);
     const ThreadScratch scratch(t);
