@@ -24,9 +24,12 @@ namespace softgl::pipeline {
 // 512 x 64 won on one scene and lost on another, 512 x 128 lost on sphere_6k Phong (+3%).
 inline constexpr int kTileWidth = 256, kTileHeight = 128;  // pixels
 
-// 4096, not 16384: the bunny's 69,666 primitives made 5 chunks, 3 for one thread and 1.25
-// for the other, and sphere_6k's 6,240 one chunk, so one thread binned them all (sphere_6k,
-// 2 threads, min frame of 4 interleaved runs: 6.08 ms with 16384, 5.69 with 4096).
+// Pass 1's unit of work: a chunk of primitives, or on two threads or more a unit that
+// tiled_draw.cpp's lay_out_chunks gives to a thread whole or, at the end of each thread's
+// run, in quarters. 4096, not 16384: the bunny's 69,666 primitives made 5 chunks, 3 for one
+// thread and 1.25 for the other, and sphere_6k's 6,240 one chunk, so one thread binned them
+// all (sphere_6k, 2 threads, min frame of 4 interleaved runs: 6.08 ms with 16384, 5.69 with
+// 4096).
 inline constexpr std::size_t kChunkPrimitives = 4096;
 
 struct TileGrid {
