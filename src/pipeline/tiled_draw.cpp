@@ -289,9 +289,13 @@ constexpr std::size_t kSkipLanesAfterScalarBatch = 8 * kTinyBatch;
 // same pixels and counts through the lanes as one at a time.)
 constexpr std::size_t kFineUnits = 2, kFineChunkPrimitives = kChunkPrimitives / 4;
 
+constexpr std::size_t units_of(std::size_t primitives) {
+  return (primitives + kChunkPrimitives - 1) / kChunkPrimitives;
+}
+
 void lay_out_chunks(std::size_t primitives, int threads, std::span<const float> unit_times,
                     std::vector<std::size_t>& starts, WorkLists& lists) {
-  const std::size_t units = (primitives + kChunkPrimitives - 1) / kChunkPrimitives;
+  const std::size_t units = units_of(primitives);
   const std::size_t runs = std::max<std::size_t>(range_runs(units, threads), 1);
   // run_starts[k]: run k's first unit; runs of about equal time, each ending at the unit
   // boundary nearest its share.
@@ -660,7 +664,7 @@ bool draw_tiled(DrawContext& ctx, std::span<const ClipVertex> vertices,
   });
 
   if (time_passes) {  // each run of kChunkPrimitives' time, for the next draw's layout
-    unit_times.assign((primitive_count + kChunkPrimitives - 1) / kChunkPrimitives, 0.0f);
+    unit_times.assign(units_of(primitive_count), 0.0f);
     for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
       unit_times[chunk_starts[chunk] / kChunkPrimitives] += chunk_times[chunk];
     }
