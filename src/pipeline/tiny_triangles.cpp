@@ -8,7 +8,10 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include <bit>
 #include <cstddef>
+#include <cstring>
+#include <type_traits>
 
 #include "cull/cull.hpp"
 #include "pipeline/fragment_lanes-inl.hpp"
@@ -215,88 +218,149 @@ HWY_INLINE Int32Vec bounded_difference(Int32Vec a, Int32Vec b) {
   return hn::Min(hn::Max(hn::Sub(a, b), hn::Set(di, -kBound)), hn::Set(di, kBound));
 }
 
+// Rows r[0..N-1] of N 32-bit lanes each (N the vector's lanes) transposed in place: r[j]
+// becomes lane j of every row. Four rows at a time within each 16-byte block (two rounds of
+// interleaves), then the blocks of the four-row groups put together (N 8 or 16).
+template <class D>
+HWY_INLINE void transpose_square(D d, hn::Vec<D>* r) {
+#if HWY_TARGET == HWY_SCALAR  // one lane: a row is its own column
+  (void)d, (void)r;
+#else
+  constexpr std::size_t kN = hn::MaxLanes(D());
+  {
+    const hn::Repartition<std::uint64_t, D> d64;
+    using V = hn::Vec<D>;
+    V c[kN];  // c[4 g + k]: column k of each block of rows 4 g .. 4 g + 3
+    for (std::size_t g = 0; g < kN / 4; ++g) {
+      const V* q = r + 4 * g;
+      const V t0 = hn::InterleaveLower(d, q[0], q[1]), t1 = hn::InterleaveUpper(d, q[0], q[1]);
+      const V t2 = hn::InterleaveLower(d, q[2], q[3]), t3 = hn::InterleaveUpper(d, q[2], q[3]);
+      const auto wide = [&](V v) { return hn::BitCast(d64, v); };
+      c[4 * g + 0] = hn::BitCast(d, hn::InterleaveLower(d64, wide(t0), wide(t2)));
+      c[4 * g + 1] = hn::BitCast(d, hn::InterleaveUpper(d64, wide(t0), wide(t2)));
+      c[4 * g + 2] = hn::BitCast(d, hn::InterleaveLower(d64, wide(t1), wide(t3)));
+      c[4 * g + 3] = hn::BitCast(d, hn::InterleaveUpper(d64, wide(t1), wide(t3)));
+    }
+    // Column 4 b + k: block b of c[k], c[4 + k], ... in turn.
+    for (std::size_t k = 0; k < 4; ++k) {
+      if constexpr (kN == 4) {
+        r[k] = c[k];
+      } else if constexpr (kN == 8) {
+        r[k] = hn::ConcatLowerLower(d, c[4 + k], c[k]);
+        r[4 + k] = hn::ConcatUpperUpper(d, c[4 + k], c[k]);
+      } else {
+        static_assert(kN == 16);
+        const V x0 = hn::OddEvenBlocks(hn::SwapAdjacentBlocks(c[4 + k]), c[k]);
+        const V x1 = hn::OddEvenBlocks(c[4 + k], hn::SwapAdjacentBlocks(c[k]));
+        const V x2 = hn::OddEvenBlocks(hn::SwapAdjacentBlocks(c[12 + k]), c[8 + k]);
+        const V x3 = hn::OddEvenBlocks(c[12 + k], hn::SwapAdjacentBlocks(c[8 + k]));
+        r[k] = hn::ConcatLowerLower(d, x2, x0);
+        r[4 + k] = hn::ConcatLowerLower(d, x3, x1);
+        r[8 + k] = hn::ConcatUpperUpper(d, x2, x0);
+        r[12 + k] = hn::ConcatUpperUpper(d, x3, x1);
+      }
+    }
+  }
+#endif
+}
+
+// A CompactTriangle's 48 words, by offset: what write_records puts where.
+namespace record_words {
+inline constexpr std::size_t kCount = sizeof(CompactTriangle) / sizeof(std::int32_t);
+inline constexpr std::size_t kWeights = offsetof(CompactTriangle, weights) / 4;
+inline constexpr std::size_t kBase = kWeights + offsetof(raster::WeightPlanes, base) / 4;
+inline constexpr std::size_t kDx = kWeights + offsetof(raster::WeightPlanes, dx) / 4;
+inline constexpr std::size_t kDy = kWeights + offsetof(raster::WeightPlanes, dy) / 4;
+inline constexpr std::size_t kInvW = offsetof(CompactTriangle, inv_w) / 4;
+inline constexpr std::size_t kZ0 = offsetof(CompactTriangle, z0) / 4;
+inline constexpr std::size_t kDz1 = offsetof(CompactTriangle, dz1) / 4;
+inline constexpr std::size_t kDz2 = offsetof(CompactTriangle, dz2) / 4;
+inline constexpr std::size_t kValues = offsetof(CompactTriangle, vertex_values) / 4;
+inline constexpr std::size_t kFlatColor = offsetof(CompactTriangle, flat_color) / 4;
+inline constexpr std::size_t kShading = offsetof(CompactTriangle, shading) / 4;
+inline constexpr std::size_t kOrigin = offsetof(CompactTriangle, origin) / 4;
+inline constexpr std::size_t kStepX = offsetof(CompactTriangle, step_x) / 4;
+inline constexpr std::size_t kStepY = offsetof(CompactTriangle, step_y) / 4;
+inline constexpr std::size_t kX1 = offsetof(CompactTriangle, x1) / 4;
+inline constexpr std::size_t kY1 = offsetof(CompactTriangle, y1) / 4;
+static_assert(kCount == 48 && kCount % kMaxLanes == 0 && offsetof(raster::WeightPlanes, x0) == 0 &&
+              offsetof(raster::WeightPlanes, y0) == 4 &&
+              offsetof(CompactTriangle, shading) % 4 == 0 && kY1 == kCount - 1 &&
+              std::is_trivially_copyable_v<CompactTriangle>);
+}  // namespace record_words
+
 // The records of the `prepared` lanes (prepare_triangle's span_shading_of, span_geometry_of
 // and edges; the fields a flat, Gouraud or front-side Phong triangle's shading reads) into
-// records[count++], the slot of each into slots[lane]: the lanes' values through arrays, a
-// record a lane. Each edge at the box's first pixel centre as shade_small_records starts a
-// PreparedTriangle's (SmallTriangleEdges): a (px - x) + b (py - y) + bias in 64 bits from the
-// snapped corners, truncated to 32.
-HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec x[3], const Int32Vec y[3],
+// records[count++] in lane order, the slot of each into slots[lane]. A record's 48 words are
+// made as 48 vectors (one word of every lane's record each), transposed a square of them at
+// a time (transpose_square), so that each record is written as whole vectors. Field by field
+// from arrays of the lanes' values, stored just before and read back a word at a time, the
+// bunny's frame was 2-4% slower (round robins of frame_bench, two threads, median of the
+// rounds' ratios: Gouraud 0.979, flat 0.974, Phong 0.963; one thread 0.973; sphere_1m 0.982),
+// and 7% slower with the words so read from the vectors made here (a try, dropped).
+// Each edge at the box's first pixel centre as shade_small_records starts a
+// PreparedTriangle's (SmallTriangleEdges): a (px - x) + b (py - y) + bias, which `edge_at_first`
+// holds without the bias, exact in 32 bits for the lanes' triangles (layout::kMaxExtent), and
+// steps of a and b times a pixel's subpixels. Words a shading does not read are written 0.
+HWY_INLINE void write_records(Int32Mask prepared, const Int32Vec edge_at_first[3],
                               const Int32Vec edge_a[3], const Int32Vec edge_b[3],
                               const Int32Vec bias[3], Int32Vec box_x0, Int32Vec box_x1,
                               Int32Vec box_y0, Int32Vec box_y1, const FloatVec base[3],
                               const FloatVec step_x[3], const FloatVec step_y[3], const Corner v[3],
                               PixelVec flat, SpanShading shading, CompactTriangle* records,
                               std::uint32_t& count, std::uint8_t* slots) {
-  const FloatTag df;
+  namespace w = record_words;
   const Int32Tag di;
-  const PixelTag du;
-  HWY_ALIGN std::int32_t ints[19][kMaxLanes];
-  // ... z0 dz1 dz2 at 12..14, colours from 15, Phong's eye positions and normals from 27
-  HWY_ALIGN float floats[45][kMaxLanes];
-  HWY_ALIGN std::uint32_t flat_lanes[kMaxLanes], lane_bits[kMaxLanes];
+  const auto word = [&](auto vec) { return hn::BitCast(di, vec); };
+  constexpr std::size_t kN = hn::MaxLanes(Int32Tag());
+  Int32Vec words[w::kCount];
+  for (Int32Vec& each : words) each = hn::Zero(di);
+  words[w::kWeights] = box_x0;
+  words[w::kWeights + 1] = box_y0;
   for (int k = 0; k < 3; ++k) {
-    hn::Store(x[k], di, ints[k]);
-    hn::Store(y[k], di, ints[3 + k]);
-    hn::Store(edge_a[k], di, ints[6 + k]);
-    hn::Store(edge_b[k], di, ints[9 + k]);
-    hn::Store(bias[k], di, ints[12 + k]);
-    hn::Store(base[k], df, floats[k]);
-    hn::Store(step_x[k], df, floats[3 + k]);
-    hn::Store(step_y[k], df, floats[6 + k]);
-    hn::Store(v[k].inv_w, df, floats[9 + k]);
+    words[w::kBase + k] = word(base[k]);
+    words[w::kDx + k] = word(step_x[k]);
+    words[w::kDy + k] = word(step_y[k]);
+    words[w::kInvW + k] = word(v[k].inv_w);
+    words[w::kOrigin + k] = hn::Add(edge_at_first[k], bias[k]);
+    words[w::kStepX + k] = hn::ShiftLeft<raster::kSubpixelBits>(edge_a[k]);
+    words[w::kStepY + k] = hn::ShiftLeft<raster::kSubpixelBits>(edge_b[k]);
   }
-  hn::Store(box_x0, di, ints[15]);
-  hn::Store(box_x1, di, ints[16]);
-  hn::Store(box_y0, di, ints[17]);
-  hn::Store(box_y1, di, ints[18]);
-  hn::Store(v[0].z, df, floats[12]);
-  hn::Store(hn::Sub(v[1].z, v[0].z), df, floats[13]);
-  hn::Store(hn::Sub(v[2].z, v[0].z), df, floats[14]);
-  for (int k = 0; k < 3; ++k) {  // read for the shading that uses them (the rest zeros)
-    for (int ch = 0; ch < 4; ++ch) hn::Store(v[k].color[ch], df, floats[15 + 4 * k + ch]);
-    for (int e = 0; e < 3; ++e) {  // SpanTriangle::vertex_values' Phong layout
-      hn::Store(v[k].eye[e], df, floats[27 + 3 * k + e]);
-      hn::Store(v[k].eye[3 + e], df, floats[27 + SpanTriangle::kEyeNormals + 3 * k + e]);
-    }
-  }
-  hn::Store(flat, du, flat_lanes);
-  hn::Store(hn::VecFromMask(du, hn::RebindMask(du, prepared)), du, lane_bits);
-  for (std::size_t i = 0; i < hn::Lanes(df); ++i) {
-    if (lane_bits[i] == 0) continue;
-    slots[i] = static_cast<std::uint8_t>(count);
-    CompactTriangle& t = records[count++];
-    t.weights.x0 = ints[15][i];
-    t.weights.y0 = ints[17][i];
-    for (int k = 0; k < 3; ++k) {
-      t.weights.base[k] = floats[k][i];
-      t.weights.dx[k] = floats[3 + k][i];
-      t.weights.dy[k] = floats[6 + k][i];
-      t.inv_w[k] = floats[9 + k][i];
-    }
-    t.z0 = floats[12][i];
-    t.dz1 = floats[13][i];
-    t.dz2 = floats[14][i];
-    t.shading = shading;  // no polygon offset (prepares_tiny_triangles), the front side
+  words[w::kZ0] = word(v[0].z);
+  words[w::kDz1] = word(hn::Sub(v[1].z, v[0].z));
+  words[w::kDz2] = word(hn::Sub(v[2].z, v[0].z));
+  for (int k = 0; k < 3; ++k) {
     if (shading == SpanShading::Gouraud) {
-      for (int value = 0; value < 12; ++value) t.vertex_values[value] = floats[15 + value][i];
-    } else if (shading == SpanShading::Phong) {  // the front, as the lanes take no back faces
-      for (int value = 0; value < 18; ++value) t.vertex_values[value] = floats[27 + value][i];
-    } else {
-      t.flat_color = flat_lanes[i];
+      for (int ch = 0; ch < 4; ++ch) words[w::kValues + 4 * k + ch] = word(v[k].color[ch]);
+    } else if (shading == SpanShading::Phong) {  // SpanTriangle::vertex_values' Phong layout
+      for (int e = 0; e < 3; ++e) {
+        words[w::kValues + 3 * k + e] = word(v[k].eye[e]);
+        words[w::kValues + SpanTriangle::kEyeNormals + 3 * k + e] = word(v[k].eye[3 + e]);
+      }
     }
-    const std::int64_t px0 = raster::pixel_center_fixed(ints[15][i]);
-    const std::int64_t py0 = raster::pixel_center_fixed(ints[17][i]);
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t a = ints[6 + k][i], b = ints[9 + k][i];
-      const std::int64_t bias = ints[12 + k][i] != 0 ? -1 : 0;
-      t.origin[k] =
-          static_cast<std::int32_t>(a * (px0 - ints[k][i]) + b * (py0 - ints[3 + k][i]) + bias);
-      t.step_x[k] = static_cast<std::int32_t>(a * raster::kSubpixelScale);
-      t.step_y[k] = static_cast<std::int32_t>(b * raster::kSubpixelScale);
+  }
+  words[w::kFlatColor] = word(flat);  // 0 unless flat
+  // The shading in the word's first byte, the rest of the word padding.
+  static_assert(std::endian::native == std::endian::little);
+  words[w::kShading] = hn::Set(di, static_cast<std::int32_t>(shading));
+  words[w::kX1] = box_x1;
+  words[w::kY1] = box_y1;
+  for (std::size_t square = 0; square < w::kCount; square += kN) {
+    transpose_square(di, words + square);
+  }
+  // words[square + i]: words square .. square + kN - 1 of lane i's record.
+  std::uint8_t mask_bytes[8] = {};
+  hn::StoreMaskBits(di, prepared, mask_bytes);
+  std::uint32_t lane_bits = 0;
+  std::memcpy(&lane_bits, mask_bytes, sizeof(lane_bits));
+  lane_bits &= kN >= 32 ? ~0u : (1u << kN) - 1u;
+  for (; lane_bits != 0; lane_bits &= lane_bits - 1) {
+    const auto i = static_cast<std::size_t>(std::countr_zero(lane_bits));
+    slots[i] = static_cast<std::uint8_t>(count);
+    auto* to = reinterpret_cast<std::int32_t*>(records + count++);
+    for (std::size_t square = 0; square < w::kCount; square += kN) {
+      hn::Store(words[square + i], di, to + square);
     }
-    t.x1 = ints[16][i];  // within kMaxExtent, below kSmallTriangleSize (is_small)
-    t.y1 = ints[18][i];
   }
 }
 
@@ -634,8 +698,9 @@ void PrepareTinyTriangles(const DrawContext& ctx, const VertexCodes* codes,
     }
 
     if (!hn::AllFalse(di, prepared)) {
-      write_records(prepared, x, y, edge_a, edge_b, bias, box_x0, box_x1, box_y0, box_y1, base,
-                    step_x, step_y, v, flat, shading, records, out.records, out.record_slot + t0);
+      write_records(prepared, edge_at_first, edge_a, edge_b, bias, box_x0, box_x1, box_y0, box_y1,
+                    base, step_x, step_y, v, flat, shading, records, out.records,
+                    out.record_slot + t0);
     }
     settle(scalar, covered_bits, prepared);
   }
