@@ -1,1 +1,1 @@
-softgl_stage(output DEPS softgl_core PkgConfig::SPNG)
+softgl_stage(output DEPS softgl_core PkgConfig::SPNG hwy::hwy)

@@ -2,10 +2,11 @@
 #include "softgl/framebuffer.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 
-#include "core/cache_lines.hpp"
+#include "output/fill_words.hpp"
 #include "softgl/error.hpp"
 
 namespace softgl {
@@ -86,30 +87,27 @@ PendingClear Framebuffer::take_pending_clear() {
   return clear;
 }
 
-// apply_clear asks for the lines of the rows this many rows ahead of the one it writes
-// (ask_lines_for_writing): a tile's rows (1 KB of colour and of depth each, a frame's row
-// apart) start a page each, where the hardware's prefetchers have yet to find the stream.
-// Bunny Gouraud, 1920x1080, interleaved runs, fastest frames: two threads 1.93-1.96 ms
-// against 1.95-2.03 without, one thread 3.76 against 3.83 (4 and 8 rows ahead alike; read
-// prefetches, prefetcht0, alike).
-constexpr int kClearRowsAhead = 4;
-
 void Framebuffer::apply_clear(const PendingClear& clear, const PixelRect& rect) const {
   // The pixels are written through const: a pending clear is part of the picture the
   // accessors show, written when first looked at (has_pending_clear). The depth values live
   // in heap memory the vector allocated, never const objects.
   float* depth = const_cast<float*>(depth_.data());
-  const int columns = std::max(0, rect.x1 - rect.x0);
-  const auto row_bytes = static_cast<std::size_t>(columns) * sizeof(std::uint32_t);
-  static_assert(sizeof(std::uint32_t) == sizeof(float));
-  for (int y = rect.y0; y < rect.y1; ++y) {
-    if (const int ahead = y + kClearRowsAhead; ahead < rect.y1) {
-      if (clear.color) ask_lines_for_writing(color_ + index(rect.x0, ahead), row_bytes);
-      if (clear.depth) ask_lines_for_writing(depth + depth_index(rect.x0, ahead), row_bytes);
-    }
-    if (clear.color) std::fill_n(color_ + index(rect.x0, y), columns, clear.color_value);
-    if (clear.depth) std::fill_n(depth + depth_index(rect.x0, y), columns, clear.depth_value);
+  if (rect.x0 >= rect.x1 || rect.y0 >= rect.y1) return;
+  output::RowFill fills[2];
+  std::size_t count = 0;
+  if (clear.color) {
+    fills[count++] = {color_ + index(rect.x0, rect.y0), static_cast<std::size_t>(row_length_),
+                      clear.color_value};
   }
+  if (clear.depth) {
+    // The buffer's floats written as the words of their bytes (fill_rows' words).
+    static_assert(sizeof(std::uint32_t) == sizeof(float));
+    fills[count++] = {reinterpret_cast<std::uint32_t*>(depth + depth_index(rect.x0, rect.y0)),
+                      static_cast<std::size_t>(width_),
+                      std::bit_cast<std::uint32_t>(clear.depth_value)};
+  }
+  output::fill_rows(fills, count, static_cast<std::size_t>(rect.y1 - rect.y0),
+                    static_cast<std::size_t>(rect.x1 - rect.x0));
 }
 
 void Framebuffer::write_pending_color_clear() const {

@@ -193,6 +193,33 @@ TEST(Framebuffer, WholeClearsWaitUntilThePixelsAreLookedAt) {
   EXPECT_EQ(fb.rgba(1, 0), glm::u8vec4(0, 255, 255, 255));
 }
 
+// apply_clear writes rows of several vectors and a rest (fill_rows): every word of the
+// rectangle, in colour and depth, and none around it, in the rows' padding or past the row.
+TEST(Framebuffer, ClearsOfWideRectanglesWriteExactlyTheirPixels) {
+  constexpr int kWidth = 77, kRowLength = 83, kHeight = 9;
+  std::vector<std::uint32_t> memory(kRowLength * kHeight, 7u);
+  Framebuffer fb(kWidth, kHeight, memory.data(), kRowLength);
+  fb.clear_depth(0.5f);
+  fb.resolve_pending_clear();
+  fb.clear_color({1, 0, 0, 1});
+  fb.clear_depth(0.25f);
+  const PendingClear clear = fb.take_pending_clear();
+  ASSERT_TRUE(clear.color && clear.depth);
+  const PixelRect rect{3, 2, 70, 8};
+  fb.apply_clear(clear, rect);
+  const std::uint32_t red = pack_rgba8({1, 0, 0, 1});
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kRowLength; ++x) {
+      const bool inside = x >= rect.x0 && x < rect.x1 && y >= rect.y0 && y < rect.y1;
+      EXPECT_EQ(memory[static_cast<std::size_t>(y * kRowLength + x)], inside ? red : 7u)
+          << x << ", " << y;
+      if (x < kWidth) {
+        EXPECT_EQ(fb.depth(x, y), inside ? 0.25f : 0.5f) << x << ", " << y;
+      }
+    }
+  }
+}
+
 TEST(Framebuffer, DeferredDepthTilesAreWrittenWhenTheDepthIsLookedAt) {
   // 5 x 3 pixels in tiles of 2: 3 x 2 tiles, the last column and row partial.
   Framebuffer fb(5, 3);
