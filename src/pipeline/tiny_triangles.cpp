@@ -227,38 +227,36 @@ HWY_INLINE void transpose_square(D d, hn::Vec<D>* r) {
   (void)d, (void)r;
 #else
   constexpr std::size_t kN = hn::MaxLanes(D());
-  {
-    const hn::Repartition<std::uint64_t, D> d64;
-    using V = hn::Vec<D>;
-    V c[kN];  // c[4 g + k]: column k of each block of rows 4 g .. 4 g + 3
-    for (std::size_t g = 0; g < kN / 4; ++g) {
-      const V* q = r + 4 * g;
-      const V t0 = hn::InterleaveLower(d, q[0], q[1]), t1 = hn::InterleaveUpper(d, q[0], q[1]);
-      const V t2 = hn::InterleaveLower(d, q[2], q[3]), t3 = hn::InterleaveUpper(d, q[2], q[3]);
-      const auto wide = [&](V v) { return hn::BitCast(d64, v); };
-      c[4 * g + 0] = hn::BitCast(d, hn::InterleaveLower(d64, wide(t0), wide(t2)));
-      c[4 * g + 1] = hn::BitCast(d, hn::InterleaveUpper(d64, wide(t0), wide(t2)));
-      c[4 * g + 2] = hn::BitCast(d, hn::InterleaveLower(d64, wide(t1), wide(t3)));
-      c[4 * g + 3] = hn::BitCast(d, hn::InterleaveUpper(d64, wide(t1), wide(t3)));
-    }
-    // Column 4 b + k: block b of c[k], c[4 + k], ... in turn.
-    for (std::size_t k = 0; k < 4; ++k) {
-      if constexpr (kN == 4) {
-        r[k] = c[k];
-      } else if constexpr (kN == 8) {
-        r[k] = hn::ConcatLowerLower(d, c[4 + k], c[k]);
-        r[4 + k] = hn::ConcatUpperUpper(d, c[4 + k], c[k]);
-      } else {
-        static_assert(kN == 16);
-        const V x0 = hn::OddEvenBlocks(hn::SwapAdjacentBlocks(c[4 + k]), c[k]);
-        const V x1 = hn::OddEvenBlocks(c[4 + k], hn::SwapAdjacentBlocks(c[k]));
-        const V x2 = hn::OddEvenBlocks(hn::SwapAdjacentBlocks(c[12 + k]), c[8 + k]);
-        const V x3 = hn::OddEvenBlocks(c[12 + k], hn::SwapAdjacentBlocks(c[8 + k]));
-        r[k] = hn::ConcatLowerLower(d, x2, x0);
-        r[4 + k] = hn::ConcatLowerLower(d, x3, x1);
-        r[8 + k] = hn::ConcatUpperUpper(d, x2, x0);
-        r[12 + k] = hn::ConcatUpperUpper(d, x3, x1);
-      }
+  static_assert(kN == 4 || kN == 8 || kN == 16);
+  const hn::Repartition<std::uint64_t, D> d64;
+  using V = hn::Vec<D>;
+  V c[kN];  // c[4 g + k]: column k of each block of rows 4 g .. 4 g + 3
+  for (std::size_t g = 0; g < kN / 4; ++g) {
+    const V* q = r + 4 * g;
+    const V t0 = hn::InterleaveLower(d, q[0], q[1]), t1 = hn::InterleaveUpper(d, q[0], q[1]);
+    const V t2 = hn::InterleaveLower(d, q[2], q[3]), t3 = hn::InterleaveUpper(d, q[2], q[3]);
+    const auto wide = [&](V v) { return hn::BitCast(d64, v); };
+    c[4 * g + 0] = hn::BitCast(d, hn::InterleaveLower(d64, wide(t0), wide(t2)));
+    c[4 * g + 1] = hn::BitCast(d, hn::InterleaveUpper(d64, wide(t0), wide(t2)));
+    c[4 * g + 2] = hn::BitCast(d, hn::InterleaveLower(d64, wide(t1), wide(t3)));
+    c[4 * g + 3] = hn::BitCast(d, hn::InterleaveUpper(d64, wide(t1), wide(t3)));
+  }
+  // Column 4 b + k: block b of c[k], c[4 + k], ... in turn.
+  for (std::size_t k = 0; k < 4; ++k) {
+    if constexpr (kN == 4) {
+      r[k] = c[k];
+    } else if constexpr (kN == 8) {
+      r[k] = hn::ConcatLowerLower(d, c[4 + k], c[k]);
+      r[4 + k] = hn::ConcatUpperUpper(d, c[4 + k], c[k]);
+    } else {
+      const V x0 = hn::OddEvenBlocks(hn::SwapAdjacentBlocks(c[4 + k]), c[k]);
+      const V x1 = hn::OddEvenBlocks(c[4 + k], hn::SwapAdjacentBlocks(c[k]));
+      const V x2 = hn::OddEvenBlocks(hn::SwapAdjacentBlocks(c[12 + k]), c[8 + k]);
+      const V x3 = hn::OddEvenBlocks(c[12 + k], hn::SwapAdjacentBlocks(c[8 + k]));
+      r[k] = hn::ConcatLowerLower(d, x2, x0);
+      r[4 + k] = hn::ConcatLowerLower(d, x3, x1);
+      r[8 + k] = hn::ConcatUpperUpper(d, x2, x0);
+      r[12 + k] = hn::ConcatUpperUpper(d, x3, x1);
     }
   }
 #endif
