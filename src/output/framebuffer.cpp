@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "output/fill_words.hpp"
+#include "output/fill_rows.hpp"
 #include "softgl/error.hpp"
 
 namespace softgl {
@@ -186,13 +186,13 @@ void Framebuffer::clear_color(const glm::vec4& rgba, glm::bvec4 mask,
     return;
   }
   resolve_pending_color_clear();
+  if (keep == 0) {  // every channel written: the rectangle's rows filled as a pending clear's
+    apply_clear({.color = true, .color_value = value}, r);
+    return;
+  }
   for (int y = r.y0; y < r.y1; ++y) {
     std::uint32_t* row = color_ + index(0, y);
-    if (keep == 0) {
-      std::fill(row + r.x0, row + r.x1, value);  // every channel written: a plain fill
-    } else {
-      for (int x = r.x0; x < r.x1; ++x) row[x] = (row[x] & keep) | (value & ~keep);
-    }
+    for (int x = r.x0; x < r.x1; ++x) row[x] = (row[x] & keep) | (value & ~keep);
   }
 }
 
@@ -205,9 +205,7 @@ void Framebuffer::clear_depth(float depth, const std::optional<PixelRect>& sciss
     return;
   }
   resolve_pending_depth_clear();
-  for (int y = r.y0; y < r.y1; ++y) {
-    std::fill_n(depth_.data() + depth_index(r.x0, y), std::max(0, r.x1 - r.x0), value);
-  }
+  apply_clear({.depth = true, .depth_value = value}, r);  // the rectangle's rows filled
 }
 
 glm::u8vec4 Framebuffer::rgba(int x, int y) const {

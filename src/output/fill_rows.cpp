@@ -1,14 +1,14 @@
-// fill_rows (fill_words.hpp), once per SIMD target through Highway's foreach_target, the best
+// fill_rows (fill_rows.hpp), once per SIMD target through Highway's foreach_target, the best
 // one picked at run time (HWY_DYNAMIC_DISPATCH).
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "output/fill_words.cpp"
+#define HWY_TARGET_INCLUDE "output/fill_rows.cpp"
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
 #include <cstring>
 
 #include "core/cache_lines.hpp"
-#include "output/fill_words.hpp"
+#include "output/fill_rows.hpp"
 
 #ifndef SOFTGL_OUTPUT_FILL_ROWS_AHEAD
 #define SOFTGL_OUTPUT_FILL_ROWS_AHEAD  // once, not once per target
